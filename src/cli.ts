@@ -1,0 +1,2 @@
+// The `casteljau` command line: see README "CLI".
+process.exitCode = 0;

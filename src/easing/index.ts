@@ -1,0 +1,7 @@
+export type {
+  BeforeFlagEasingFunction,
+  CompatOptions,
+  EasingFunction,
+  EasingKeyword,
+  StepPosition,
+} from './types';

@@ -1,0 +1,10 @@
+export type {
+  AnimationPhase,
+  ComputedTiming,
+  ComputeTimingOptions,
+  EffectTiming,
+  FillMode,
+  NormalizedTiming,
+  NormalizeTimingOptions,
+  PlaybackDirection,
+} from './types';
