@@ -7,6 +7,7 @@ export default defineConfig({
     'bezier/index': 'src/bezier/index.ts',
     'timing/index': 'src/timing/index.ts',
     'tween/index': 'src/tween/index.ts',
+    'dom/index': 'src/dom/index.ts',
     'presets/index': 'presets/index.ts',
     cli: 'src/cli.ts',
   },
