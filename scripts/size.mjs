@@ -1,0 +1,75 @@
+#!/usr/bin/env node
+// `npm run size`: bundles each budgeted import from the built `dist/` with esbuild (minified,
+// tree-shaken, as a user's bundler would), gzips it, and fails when a budget is exceeded.
+// Run `npm run build` first. Sizes are min+gzip bytes.
+import { existsSync, readFileSync } from 'node:fs';
+import { gzipSync } from 'node:zlib';
+import { build } from 'esbuild';
+
+const root = new URL('../', import.meta.url).pathname;
+const { exports } = JSON.parse(readFileSync(`${root}package.json`, 'utf8'));
+
+// Resolves `casteljau/<sub>` through the package's own exports map, as a user's bundler does.
+const selfReference = {
+  name: 'casteljau-exports',
+  setup(b) {
+    b.onResolve({ filter: /^casteljau(\/|$)/ }, (args) => {
+      const entry = exports[`.${args.path.slice('casteljau'.length)}`];
+      if (!entry) return { errors: [{ text: `no export for ${args.path}` }] };
+      return { path: `${root}${entry.import.slice(2)}` };
+    });
+  },
+};
+
+/** [label, import statement, budget in bytes (min+gzip), or null to report only]. */
+const budgets = [
+  [
+    'cubicBezier alone',
+    "import { cubicBezier } from 'casteljau/easing'; export { cubicBezier };",
+    1000,
+  ],
+  ['casteljau/easing (all)', "export * from 'casteljau/easing';", 3500],
+  [
+    'one preset (cubicOut)',
+    "import { cubicOut } from 'casteljau/presets'; export { cubicOut };",
+    300,
+  ],
+  ['casteljau/presets (all)', "export * from 'casteljau/presets';", 3000],
+  ['casteljau/bezier (all)', "export * from 'casteljau/bezier';", null],
+  ['casteljau/timing (all)', "export * from 'casteljau/timing';", null],
+  ['casteljau/tween (all)', "export * from 'casteljau/tween';", null],
+  ['casteljau/dom (all)', "export * from 'casteljau/dom';", null],
+];
+
+if (!existsSync(`${root}dist/index.js`)) {
+  console.error('size: dist/ is missing; run `npm run build` first');
+  process.exit(2);
+}
+
+let over = 0;
+console.log('entry                        min+gzip   budget');
+for (const [label, contents, budget] of budgets) {
+  const result = await build({
+    stdin: { contents, resolveDir: root, loader: 'js' },
+    bundle: true,
+    minify: true,
+    format: 'esm',
+    write: false,
+    treeShaking: true,
+    platform: 'neutral',
+    logLevel: 'silent',
+    plugins: [selfReference],
+  });
+  if (result.warnings.length > 0) {
+    console.error(`size: ${label}: ${result.warnings.map((w) => w.text).join('; ')}`);
+    over++;
+    continue;
+  }
+  const bytes = gzipSync(result.outputFiles[0].contents, { level: 9 }).length;
+  const verdict = budget === null ? '' : bytes <= budget ? 'ok' : 'OVER';
+  if (verdict === 'OVER') over++;
+  console.log(
+    `${label.padEnd(28)} ${String(bytes).padStart(6)} B  ${budget === null ? '     -' : `${String(budget).padStart(6)} B`}  ${verdict}`,
+  );
+}
+process.exit(over === 0 ? 0 : 1);
