@@ -1,0 +1,113 @@
+/**
+ * Shared harness for the browser suite: finds the system Chromium, launches it headless with
+ * flags that keep it off the network, and wraps vitest's `describe` so a machine without
+ * Chromium skips loudly (or fails, under `CI=true`).
+ *
+ * Nothing here ever downloads a browser: playwright-core is pointed at `/usr/bin/chromium`
+ * (override with `CHROMIUM_PATH`) and fails if it is not there.
+ */
+import { existsSync, mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import type { Browser, BrowserContext, Page } from 'playwright-core';
+import { chromium } from 'playwright-core';
+import { describe, it } from 'vitest';
+
+/** The Chromium binary the suite drives. */
+export const chromiumPath: string = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
+
+/** True when the Chromium binary exists on this machine. */
+export const chromiumAvailable: boolean = existsSync(chromiumPath);
+
+/** The command that installs Chromium on Debian and Ubuntu (named in every skip message). */
+export const installCommand = 'apt-get install -y chromium';
+
+/** Flags: headless, no sandbox (containers), no GPU, and no background network traffic. */
+export const chromiumArgs: readonly string[] = [
+  '--headless',
+  '--no-sandbox',
+  '--disable-gpu',
+  '--disable-quic',
+  '--no-first-run',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+];
+
+/**
+ * Launches the system Chromium headless with {@link chromiumArgs}. Playwright gives every
+ * launch its own fresh temporary profile, deleted on `browser.close()`.
+ * Throws when the binary is missing (it never downloads one).
+ */
+export async function launchChromium(): Promise<Browser> {
+  if (!chromiumAvailable) {
+    throw new Error(`launchChromium: no Chromium at ${chromiumPath}; run \`${installCommand}\``);
+  }
+  return chromium.launch({ executablePath: chromiumPath, args: [...chromiumArgs] });
+}
+
+/**
+ * Launches Chromium with a fresh empty user-data directory of our own (a persistent context),
+ * for tests that need one; the directory is removed by the returned `close()`.
+ */
+export async function launchChromiumWithProfile(): Promise<{
+  context: BrowserContext;
+  close: () => Promise<void>;
+}> {
+  if (!chromiumAvailable) {
+    throw new Error(`launchChromium: no Chromium at ${chromiumPath}; run \`${installCommand}\``);
+  }
+  const dir = mkdtempSync(join(tmpdir(), 'casteljau-chromium-'));
+  const context = await chromium.launchPersistentContext(dir, {
+    executablePath: chromiumPath,
+    args: [...chromiumArgs],
+  });
+  return {
+    context,
+    close: async () => {
+      await context.close();
+      rmSync(dir, { recursive: true, force: true });
+    },
+  };
+}
+
+/** The blank document every browser test animates in: one `#target` element. */
+export const blankDocument =
+  '<!doctype html><html><head><meta charset="utf-8"><title>casteljau</title></head>' +
+  '<body><div id="target" style="width:100px;height:100px"></div></body></html>';
+
+/** Opens a new page holding {@link blankDocument}, ready for `el.animate(...)`. */
+export async function openBlankPage(browser: Browser): Promise<Page> {
+  const page = await browser.newPage();
+  await page.setContent(blankDocument);
+  return page;
+}
+
+/**
+ * `describe` for tests that need a real Chromium. With Chromium present it is vitest's
+ * `describe`. Without it: under `CI=true` it registers one failing test whose message names
+ * `apt-get install -y chromium`; elsewhere it prints a loud warning naming that command and
+ * registers the suite as skipped (vitest fails a file with no tests at all, so "register
+ * nothing" would turn a missing browser into a red run; a skipped suite runs no hook and no
+ * test, and shows up as skipped in the report).
+ */
+export function describeBrowser(name: string, body: () => void): void {
+  if (chromiumAvailable) {
+    describe(name, body);
+    return;
+  }
+  const message =
+    `Chromium not found at ${chromiumPath}: the browser suite "${name}" needs it. ` +
+    `Install it with \`${installCommand}\` (or set CHROMIUM_PATH).`;
+  if (process.env.CI === 'true') {
+    describe(name, () => {
+      it('needs Chromium', () => {
+        throw new Error(message);
+      });
+    });
+    return;
+  }
+  const bar = '!'.repeat(78);
+  console.warn(`\n${bar}\n!! SKIPPED: ${message}\n${bar}\n`);
+  describe.skip(name, body);
+}
