@@ -10,6 +10,15 @@ export type PlaybackDirection = 'normal' | 'reverse' | 'alternate' | 'alternate-
 export type AnimationPhase = 'before' | 'active' | 'after';
 
 /**
+ * The phase reported by `computeTiming`: one of the three phases, or `idle` when the local time
+ * is unresolved (null), where the effect is in no phase (Chromium's `kPhaseNone`).
+ */
+export type EffectPhase = AnimationPhase | 'idle';
+
+/** The current direction of an iteration (Web Animations §4.9.1): forwards or reverse. */
+export type IterationDirection = 'forwards' | 'reverse';
+
+/**
  * A Web Animations `EffectTiming` dictionary as a user writes it. Times in milliseconds.
  * `easing` is a CSS easing string or an easing function.
  */
@@ -46,16 +55,29 @@ export interface NormalizedTiming {
   readonly endTime: number;
 }
 
-/** What `effect.getComputedTiming()` reports, plus the phase. */
+/**
+ * What `effect.getComputedTiming()` reports, plus the phase and the intermediate values of the
+ * model. `computeTiming` always writes every field (the optional ones too), so an object reused
+ * as `out` keeps one shape.
+ */
 export interface ComputedTiming {
   activeDuration: number;
   endTime: number;
+  /** The local time used (in `chromium` mode, after the 1 µs boundary snap); null when idle. */
   localTime: number | null;
   /** Transformed progress; null when the effect is not in effect. */
   progress: number | null;
   /** null when not in effect. */
   currentIteration: number | null;
-  phase: AnimationPhase;
+  phase: EffectPhase;
+  /** Active time in ms (§4.8.3); null when not in effect. */
+  activeTime?: number | null;
+  /** Directed progress, the easing's input (§4.9.1); null when not in effect. */
+  directedProgress?: number | null;
+  /** The current direction (§4.9.1); null when not in effect. */
+  currentDirection?: IterationDirection | null;
+  /** The before flag passed to the easing (§4.10); false when not in effect. */
+  beforeFlag?: boolean;
 }
 
 export interface NormalizeTimingOptions extends CompatOptions {}
