@@ -5,3 +5,5 @@ export type {
   EasingKeyword,
   StepPosition,
 } from './types';
+export { cubicBezier } from './cubic-bezier';
+export { easingDerivative } from './derivative';
