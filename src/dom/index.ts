@@ -1,1 +1,18 @@
-export {};
+export type { ColorSpace, RgbaColor } from './color';
+export {
+  colorInterpolator,
+  formatColor,
+  hslToRgb,
+  mixColor,
+  oklabToRgb,
+  parseColor,
+  rgbToOklab,
+  tryParseColor,
+} from './color';
+export type { ComplexValue } from './complex';
+export { complexInterpolator, parseComplex } from './complex';
+export { namedColorNames } from './named-colors';
+export type { TransformChannel } from './transform';
+export { composeTransform, TRANSFORM_CHANNELS } from './transform';
+export type { AngleUnit, CssUnit, Dimension, LengthUnit } from './units';
+export { dimensionInterpolator, formatDimension, parseDimension } from './units';
