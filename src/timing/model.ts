@@ -166,7 +166,8 @@ export function calculateActiveTime(
 /**
  * Overall progress (§4.8.4): iterations completed, fractional. With a zero iteration duration
  * (at most `rules.timeTolerance` in Chromium) it is 0 in the before phase and `iterations`
- * otherwise; else `activeTime / iterationDuration`; then plus `iterationStart`.
+ * otherwise; else `activeTime / iterationDuration` (`iterations` for ∞/∞, the local time +∞
+ * at the end of an infinite active duration); then plus `iterationStart`.
  */
 export function calculateOverallProgress(
   phase: AnimationPhase,
@@ -179,6 +180,10 @@ export function calculateOverallProgress(
   let progress = 0;
   if (withinTolerance(iterationDuration, 0, rules.timeTolerance)) {
     if (phase !== 'before') progress = iterations;
+  } else if (activeTime === Number.POSITIVE_INFINITY && iterationDuration === Number.POSITIVE_INFINITY) {
+    // ∞/∞: the local time +∞ reached the end of an infinite active duration, so every
+    // iteration has elapsed (Blink CHECK-fails here; the limit is the natural answer).
+    progress = iterations;
   } else {
     progress = activeTime / iterationDuration;
   }
