@@ -1,3 +1,9 @@
+export { cubicBezier } from './cubic-bezier';
+export { easingDerivative } from './derivative';
+export { ease, easeIn, easeInOut, easeOut, linear, stepEnd, stepStart } from './keywords';
+export type { LinearStop } from './linear';
+export { piecewiseLinear } from './linear';
+export { steps } from './steps';
 export type {
   BeforeFlagEasingFunction,
   CompatOptions,
@@ -5,5 +11,3 @@ export type {
   EasingKeyword,
   StepPosition,
 } from './types';
-export { cubicBezier } from './cubic-bezier';
-export { easingDerivative } from './derivative';

@@ -1,0 +1,230 @@
+/**
+ * CSS `linear()`: a piecewise-linear easing through a list of stops (CSS Easing 2 §2.2).
+ */
+import { assertFinite, rangeError, typeError } from '../internal/assert';
+import type { LinearPoint } from './registry';
+import { registerEasing } from './registry';
+import type { CompatOptions, EasingFunction } from './types';
+
+const FN = 'piecewiseLinear';
+
+/**
+ * One stop of `piecewiseLinear`: an output progress value and, optionally, one or two input
+ * positions in progress units (0.5 means CSS `50%`). Two positions make the output hold between
+ * them (CSS `linear(… 0.5 25% 75% …)`).
+ */
+export interface LinearStop {
+  readonly output: number;
+  readonly input?: number | undefined;
+  readonly inputEnd?: number | undefined;
+}
+
+/** A stop with its positions in the unit of the caller (progress, or CSS percent). */
+export interface RawStop {
+  readonly output: number;
+  readonly a: number | undefined;
+  readonly b: number | undefined;
+}
+
+/** Percent points (Chromium's storage) of every linear easing built here, for serializeEasing. */
+// biome-ignore lint/complexity/noBannedTypes: keys are easing functions
+const percentPoints = new WeakMap<Function, readonly LinearPoint[]>();
+
+/**
+ * The spec's "create a linear easing function" fill-in, in the caller's unit (`end` is 1 for
+ * progress, 100 for percent): each position is raised to the largest one so far, a second
+ * position adds a point with the same output, a first stop without a position gets 0, a last one
+ * max(end, largest), and every run of stops without a position is spread evenly between its
+ * neighbours. The run arithmetic is Chromium's (`ConsumeLinear`): each filled input is
+ * previous + (next known − previous) / (distance in points), evaluated left to right, so parsing
+ * percentages reproduces Chromium's stored inputs bit for bit.
+ */
+function fillIn(stops: readonly RawStop[], end: number): LinearPoint[] {
+  const inputs: number[] = [];
+  const outputs: number[] = [];
+  let largest = Number.NEGATIVE_INFINITY;
+  for (let i = 0; i < stops.length; i++) {
+    const stop = stops[i] as RawStop;
+    outputs.push(stop.output);
+    if (stop.a !== undefined) {
+      largest = Math.max(largest, stop.a);
+      inputs.push(largest);
+      if (stop.b !== undefined) {
+        largest = Math.max(largest, stop.b);
+        outputs.push(stop.output);
+        inputs.push(largest);
+      }
+    } else if (i === 0) {
+      largest = 0;
+      inputs.push(0);
+    } else if (i === stops.length - 1) {
+      inputs.push(Math.max(end, largest));
+    } else {
+      inputs.push(Number.NaN);
+    }
+  }
+  let upper = 0;
+  for (let i = 1; i < inputs.length; i++) {
+    if (Number.isNaN(inputs[i])) {
+      if (i > upper) {
+        upper = i + 1;
+        while (Number.isNaN(inputs[upper])) upper++;
+      }
+      const previous = inputs[i - 1] as number;
+      inputs[i] = previous + ((inputs[upper] as number) - previous) / (upper - (i - 1));
+    }
+  }
+  return inputs.map((input, i) => ({ input, output: outputs[i] as number }));
+}
+
+/**
+ * Index of point A for input x (spec "linear easing function output", steps 2 and 3): the last
+ * point whose input is ≤ x (found as Chromium does, by upper bound of `scale · x < input`), or 0,
+ * stepped back by one when it is the last point.
+ */
+function segment(inputs: Float64Array, scale: number, x: number): number {
+  let lo = 0;
+  let hi = inputs.length;
+  const sx = scale * x;
+  while (lo < hi) {
+    const mid = (lo + hi) >>> 1;
+    if (sx < (inputs[mid] as number)) hi = mid;
+    else lo = mid + 1;
+  }
+  const a = lo === inputs.length ? lo - 2 : lo - 1;
+  return Math.max(a, 0);
+}
+
+/** Builds the easing, its derivative and the registration from filled-in points. */
+function build(
+  progress: readonly LinearPoint[],
+  percent: readonly LinearPoint[],
+  compat: 'chromium' | undefined,
+): EasingFunction {
+  const out = Float64Array.from(progress, (p) => p.output);
+  let easing: EasingFunction;
+  let slope: EasingFunction;
+  if (compat === 'chromium') {
+    // Chromium: inputs kept in percent, compared as 100·x < input, divided by 100 per call.
+    const pin = Float64Array.from(percent, (p) => p.input);
+    easing = (x) => {
+      const a = segment(pin, 100, x);
+      const ia = pin[a] as number;
+      const ib = pin[a + 1] as number;
+      const ob = out[a + 1] as number;
+      if (ia === ib) return ob;
+      const oa = out[a] as number;
+      return oa + ((x - ia / 100) / ((ib - ia) / 100)) * (ob - oa);
+    };
+    slope = (x) => {
+      const a = segment(pin, 100, x);
+      const ia = pin[a] as number;
+      const ib = pin[a + 1] as number;
+      return ia === ib ? 0 : ((out[a + 1] as number) - (out[a] as number)) / ((ib - ia) / 100);
+    };
+  } else {
+    const pin = Float64Array.from(progress, (p) => p.input);
+    easing = (x) => {
+      const a = segment(pin, 1, x);
+      const ia = pin[a] as number;
+      const ib = pin[a + 1] as number;
+      const ob = out[a + 1] as number;
+      if (ia === ib) return ob;
+      const t = (x - ia) / (ib - ia);
+      return (out[a] as number) * (1 - t) + ob * t;
+    };
+    slope = (x) => {
+      const a = segment(pin, 1, x);
+      const ia = pin[a] as number;
+      const ib = pin[a + 1] as number;
+      return ia === ib ? 0 : ((out[a + 1] as number) - (out[a] as number)) / (ib - ia);
+    };
+  }
+  percentPoints.set(easing, percent);
+  return registerEasing(easing, { type: 'linear-function', points: progress }, slope);
+}
+
+function checkCompat(options: CompatOptions | undefined): 'chromium' | undefined {
+  if (options !== undefined && (typeof options !== 'object' || options === null)) {
+    typeError(FN, 'options', 'an object or undefined', options);
+  }
+  const compat = options?.compat;
+  if (compat !== undefined && compat !== 'chromium') {
+    rangeError(FN, 'options.compat', '"chromium" or undefined', compat);
+  }
+  return compat;
+}
+
+/**
+ * A piecewise-linear easing: CSS `linear()` with the stops given as data.
+ *
+ * Each stop is a bare output number, or `{ output, input?, inputEnd? }` with the positions in
+ * progress units (`input: 0.25` is CSS `25%`). Missing positions are filled in as the spec says:
+ * a position is raised to the largest one before it, the first stop defaults to 0 and the last to
+ * max(1, largest), runs without positions are spaced evenly. For x between two points the output
+ * is interpolated linearly; where two points share an input the later output wins; before the
+ * first point and after the last the line through the outer two points is extended.
+ *
+ * Default arithmetic: positions in progress units, y = yA·(1 − t) + yB·t with
+ * t = (x − xA)/(xB − xA), so every stop is hit exactly (y = output at x = input) and the ends are
+ * exact. `options.compat = 'chromium'` uses Chromium's `gfx::LinearTimingFunction` arithmetic
+ * instead: inputs stored in percent (input·100), segment chosen by `100·x < input`, and
+ * yA + ((x − inA/100)/((inB − inA)/100))·(yB − yA): bit-identical to what Chrome computes for the
+ * serialized `linear()` text. The two differ by a few units in the last place at most.
+ *
+ * The derivative (registered) is the slope of the segment used, 0 where two points share an input.
+ *
+ * @param stops at least two stops (Chromium 156 rejects a single stop, as the current WPT
+ *   syntax test does; the CSSWG resolved to allow one in w3c/csswg-drafts#10580)
+ * @throws RangeError for fewer than two stops or a non-finite number; TypeError for a stop that
+ *   is neither a number nor an object with a numeric `output`
+ * @see https://drafts.csswg.org/css-easing-2/#the-linear-easing-function
+ */
+export function piecewiseLinear(
+  stops: readonly (number | LinearStop)[],
+  options?: CompatOptions,
+): EasingFunction {
+  if (!Array.isArray(stops)) typeError(FN, 'stops', 'an array of stops', stops);
+  if (stops.length < 2) rangeError(FN, 'stops', 'an array of at least 2 stops', stops);
+  const compat = checkCompat(options);
+  const raw: RawStop[] = stops.map((stop, i) => {
+    if (typeof stop === 'number') {
+      assertFinite(FN, `stops[${i}]`, stop);
+      return { output: stop, a: undefined, b: undefined };
+    }
+    if (typeof stop !== 'object' || stop === null) {
+      typeError(FN, `stops[${i}]`, 'a number or { output, input?, inputEnd? }', stop);
+    }
+    assertFinite(FN, `stops[${i}].output`, stop.output);
+    if (stop.input !== undefined) assertFinite(FN, `stops[${i}].input`, stop.input);
+    if (stop.inputEnd !== undefined) {
+      assertFinite(FN, `stops[${i}].inputEnd`, stop.inputEnd);
+      if (stop.input === undefined) {
+        typeError(FN, `stops[${i}].input`, 'a number when inputEnd is given', stop.input);
+      }
+    }
+    return { output: stop.output, a: stop.input, b: stop.inputEnd };
+  });
+  const progress = fillIn(raw, 1);
+  const percent = progress.map((p) => ({ input: p.input * 100, output: p.output }));
+  return build(progress, percent, compat);
+}
+
+/**
+ * `linear()` from parsed CSS stops whose positions are percentages (used by `parseEasing`): the
+ * fill-in runs in percent, exactly as Chromium stores it, so the serialization and the
+ * `chromium` mode reproduce Chrome; the default mode evaluates on input/100.
+ */
+export function linearFromPercentStops(
+  stops: readonly RawStop[],
+  options?: CompatOptions,
+): EasingFunction {
+  const percent = fillIn(stops, 100);
+  const progress = percent.map((p) => ({ input: p.input / 100, output: p.output }));
+  return build(progress, percent, options?.compat);
+}
+
+/** The percent points (Chromium's stored inputs) of a linear easing built here. */
+export function linearPercentPoints(easing: EasingFunction): readonly LinearPoint[] | undefined {
+  return percentPoints.get(easing);
+}
