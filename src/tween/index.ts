@@ -1,1 +1,7 @@
-export {};
+export type {
+  ApexOptions,
+  ProjectileArc,
+  ProjectileOptions,
+  VelocityOptions,
+} from './projectile';
+export { projectileArc } from './projectile';
