@@ -1,0 +1,102 @@
+/**
+ * The flat form of a curve or a path that the arc-length table, frames and path queries share:
+ * every segment's control points and hodograph in one number[] each (three numbers per point).
+ */
+import { rangeError, typeError } from '../internal/assert';
+import { zeros } from './kernel';
+import type { BezierPath, Curve, Point } from './types';
+import { curveDimension } from './validate';
+
+export interface Flat {
+  readonly dim: 2 | 3;
+  readonly count: number;
+  readonly closed: boolean;
+  /** Degree of each segment. */
+  readonly deg: number[];
+  /** Offset of each segment's first control point in `ctrl`. */
+  readonly off: number[];
+  readonly ctrl: number[];
+  /** Offset of each segment's hodograph in `hod` (degree deg − 1). */
+  readonly hoff: number[];
+  readonly hod: number[];
+  /** Offset of each segment's second hodograph in `hod2` (degree deg − 2, one zero point if < 0). */
+  readonly h2off: number[];
+  readonly hod2: number[];
+}
+
+/** Is the value a path (an object with a `segments` array) rather than a curve (an array)? */
+export function isPath(value: unknown): value is BezierPath {
+  return (
+    typeof value === 'object' && value !== null && !Array.isArray(value) && 'segments' in value
+  );
+}
+
+/** Validates a curve or a path and builds its flat form. */
+export function toFlat(fn: string, param: string, input: unknown): Flat {
+  let curves: readonly Curve<Point>[];
+  let closed = false;
+  if (Array.isArray(input)) {
+    curveDimension(fn, param, input, 1);
+    curves = [input as Curve<Point>];
+  } else if (isPath(input)) {
+    const segs = input.segments as unknown;
+    if (!Array.isArray(segs)) typeError(fn, `${param}.segments`, 'an array of segments', segs);
+    if (segs.length === 0) rangeError(fn, `${param}.segments`, 'a non-empty array', segs);
+    curves = segs as readonly Curve<Point>[];
+    closed = input.closed === true;
+  } else {
+    typeError(fn, param, 'a curve (array of points) or a path', input);
+  }
+  let dim: 2 | 3 = 2;
+  let points = 0;
+  let hpoints = 0;
+  let h2points = 0;
+  for (let i = 0; i < curves.length; i++) {
+    const name = curves.length === 1 && Array.isArray(input) ? param : `${param}.segments[${i}]`;
+    const d = curveDimension(fn, name, curves[i], 1);
+    if (i === 0) dim = d;
+    else if (d !== dim) typeError(fn, name, `${dim}D points like the first segment`, curves[i]);
+    const n = curves[i].length;
+    points += n;
+    hpoints += Math.max(n - 1, 1);
+    h2points += Math.max(n - 2, 1);
+  }
+  const count = curves.length;
+  const deg = zeros(count);
+  const off = zeros(count);
+  const hoff = zeros(count);
+  const h2off = zeros(count);
+  const ctrl = zeros(3 * points);
+  const hod = zeros(3 * hpoints);
+  const hod2 = zeros(3 * h2points);
+  let o = 0;
+  let ho = 0;
+  let h2o = 0;
+  for (let i = 0; i < count; i++) {
+    const c = curves[i];
+    const n = c.length - 1;
+    deg[i] = n;
+    off[i] = o;
+    hoff[i] = ho;
+    h2off[i] = h2o;
+    for (let j = 0; j <= n; j++) {
+      const p = c[j];
+      ctrl[o + 3 * j] = p.x;
+      ctrl[o + 3 * j + 1] = p.y;
+      ctrl[o + 3 * j + 2] = p.z ?? 0;
+    }
+    for (let j = 0; j < n; j++) {
+      for (let k = 0; k < 3; k++)
+        hod[ho + 3 * j + k] = n * (ctrl[o + 3 * j + 3 + k] - ctrl[o + 3 * j + k]);
+    }
+    for (let j = 0; j < n - 1; j++) {
+      for (let k = 0; k < 3; k++) {
+        hod2[h2o + 3 * j + k] = (n - 1) * (hod[ho + 3 * j + 3 + k] - hod[ho + 3 * j + k]);
+      }
+    }
+    o += 3 * (n + 1);
+    ho += 3 * Math.max(n, 1);
+    h2o += 3 * Math.max(n - 1, 1);
+  }
+  return { dim, count, closed, deg, off, ctrl, hoff, hod, h2off, hod2 };
+}

@@ -1,0 +1,129 @@
+/**
+ * Real roots of low-degree polynomials, written to avoid the classic cancellations.
+ *
+ * - `solveQuadratic` uses q = −½(b + sign(b)·√D), roots q/a and c/q (Numerical Recipes §5.6),
+ *   so a small root is not lost to cancellation, and a = 0 degrades to the linear root.
+ * - `bernsteinRoots` isolates every root in [0, 1] of a polynomial given in Bernstein form (well
+ *   conditioned on [0, 1], unlike the power basis) by De Casteljau subdivision, using the
+ *   variation-diminishing property (a sequence of coefficients with no sign change has no root;
+ *   with one sign change and opposite end values, exactly one), then polishes each isolated root
+ *   by the Illinois variant of regula falsi inside its bracket.
+ */
+
+/** Appends the real roots of a·t² + b·t + c (any order) to `out` and returns it. */
+export function solveQuadratic(a: number, b: number, c: number, out: number[] = []): number[] {
+  if (a === 0) {
+    if (b !== 0) out.push(-c / b);
+    return out;
+  }
+  const disc = b * b - 4 * a * c;
+  if (disc < 0) return out;
+  const q = -0.5 * (b + (b >= 0 ? 1 : -1) * Math.sqrt(disc));
+  if (q === 0) {
+    out.push(0); // b = 0 and c = 0: double root at 0
+    return out;
+  }
+  out.push(q / a);
+  if (disc > 0) out.push(c / q);
+  return out;
+}
+
+/** f(u) of a Bernstein polynomial with coefficients c on [0, 1] (De Casteljau). */
+export function bernsteinValue(c: ArrayLike<number>, u: number): number {
+  const n = c.length - 1;
+  if (n === 0) return c[0];
+  const w = Array.from(c);
+  const s = 1 - u;
+  for (let r = n; r > 0; r--) for (let i = 0; i < r; i++) w[i] = w[i] * s + w[i + 1] * u;
+  return w[0];
+}
+
+/**
+ * All roots in [0, 1] of the Bernstein polynomial with coefficients `c`, ascending, each to
+ * about 1e-15 in u. Multiple roots (where isolation cannot separate them) are reported once, as
+ * the midpoint of a bracket narrower than 1e-12 on which the polynomial is tiny. An identically
+ * zero polynomial has no isolated roots: the result is empty (callers handle that case).
+ */
+export function bernsteinRoots(c: ArrayLike<number>): number[] {
+  let scale = 0;
+  for (let i = 0; i < c.length; i++) scale = Math.max(scale, Math.abs(c[i]));
+  const out: number[] = [];
+  if (scale === 0 || c.length < 2) return out;
+  isolate(Array.from(c as ArrayLike<number>), 0, 1, scale, out, 0);
+  out.sort((p, q) => p - q);
+  const unique: number[] = [];
+  for (const r of out) {
+    const last = unique[unique.length - 1];
+    if (last === undefined || r - last > 1e-12) unique.push(r);
+  }
+  return unique;
+}
+
+function isolate(c: number[], a: number, b: number, scale: number, out: number[], depth: number) {
+  const n = c.length - 1;
+  if (c[0] === 0 && a === 0) out.push(0);
+  if (c[n] === 0) out.push(b);
+  let changes = 0;
+  let sign = 0;
+  for (let i = 0; i <= n; i++) {
+    const v = c[i];
+    if (v === 0) continue;
+    const sv = v > 0 ? 1 : -1;
+    if (sign !== 0 && sv !== sign) changes++;
+    sign = sv;
+  }
+  if (changes === 0) return;
+  if (changes === 1 && c[0] !== 0 && c[n] !== 0 && c[0] > 0 !== c[n] > 0) {
+    out.push(a + (b - a) * illinois(c));
+    return;
+  }
+  if (b - a < 1e-12 || depth > 60) {
+    const mid = 0.5;
+    if (Math.abs(bernsteinValue(c, mid)) <= 1e-9 * scale) out.push(a + (b - a) * mid);
+    return;
+  }
+  const left: number[] = c.slice();
+  const right: number[] = c.slice();
+  const w = Array.from(c);
+  left[0] = w[0];
+  right[n] = w[n];
+  for (let r = n; r > 0; r--) {
+    for (let i = 0; i < r; i++) w[i] = 0.5 * (w[i] + w[i + 1]);
+    left[n - r + 1] = w[0];
+    right[r - 1] = w[r - 1];
+  }
+  const m = 0.5 * (a + b);
+  isolate(left, a, m, scale, out, depth + 1);
+  // A root exactly at the split point shows up as left[n] === 0 and is pushed there as `b`.
+  isolate(right, m, b, scale, out, depth + 1);
+}
+
+/** The single root in (0, 1) of a Bernstein polynomial whose end values differ in sign. */
+function illinois(c: number[]): number {
+  let lo = 0;
+  let hi = 1;
+  let flo = c[0];
+  let fhi = c[c.length - 1];
+  let side = 0;
+  let u = 0.5;
+  for (let it = 0; it < 200; it++) {
+    const prev = u;
+    u = (lo * fhi - hi * flo) / (fhi - flo);
+    if (!(u > lo && u < hi)) u = 0.5 * (lo + hi);
+    const f = bernsteinValue(c, u);
+    if (f === 0 || (it > 0 && Math.abs(u - prev) <= 1e-16)) return u;
+    if (f > 0 === flo > 0) {
+      lo = u;
+      flo = f;
+      if (side === -1) fhi *= 0.5;
+      side = -1;
+    } else {
+      hi = u;
+      fhi = f;
+      if (side === 1) flo *= 0.5;
+      side = 1;
+    }
+    if (hi - lo <= 1e-15) break;
+  }
+  return u;
+}
