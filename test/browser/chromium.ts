@@ -6,33 +6,21 @@
  * Nothing here ever downloads a browser: playwright-core is pointed at `/usr/bin/chromium`
  * (override with `CHROMIUM_PATH`) and fails if it is not there.
  */
-import { existsSync, mkdtempSync, rmSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
-import type { Browser, BrowserContext, Page } from 'playwright-core';
+import { existsSync } from 'node:fs';
+import type { Browser, Page } from 'playwright-core';
 import { chromium } from 'playwright-core';
 import { describe, it } from 'vitest';
+import {
+  blankDocument,
+  chromiumArgs,
+  chromiumPath,
+  installCommand,
+} from '../../scripts/lib/launch.mjs';
 
-/** The Chromium binary the suite drives. */
-export const chromiumPath: string = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
+export { blankDocument, chromiumArgs, chromiumPath, installCommand };
 
-/** True when the Chromium binary exists on this machine. */
+/** True when the Chromium binary (`/usr/bin/chromium`, or `CHROMIUM_PATH`) exists on this machine. */
 export const chromiumAvailable: boolean = existsSync(chromiumPath);
-
-/** The command that installs Chromium on Debian and Ubuntu (named in every skip message). */
-export const installCommand = 'apt-get install -y chromium';
-
-/** Flags: headless, no sandbox (containers), no GPU, and no background network traffic. */
-export const chromiumArgs: readonly string[] = [
-  '--headless',
-  '--no-sandbox',
-  '--disable-gpu',
-  '--disable-quic',
-  '--no-first-run',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-];
 
 /**
  * Launches the system Chromium headless with {@link chromiumArgs}. Playwright gives every
@@ -45,36 +33,6 @@ export async function launchChromium(): Promise<Browser> {
   }
   return chromium.launch({ executablePath: chromiumPath, args: [...chromiumArgs] });
 }
-
-/**
- * Launches Chromium with a fresh empty user-data directory of our own (a persistent context),
- * for tests that need one; the directory is removed by the returned `close()`.
- */
-export async function launchChromiumWithProfile(): Promise<{
-  context: BrowserContext;
-  close: () => Promise<void>;
-}> {
-  if (!chromiumAvailable) {
-    throw new Error(`launchChromium: no Chromium at ${chromiumPath}; run \`${installCommand}\``);
-  }
-  const dir = mkdtempSync(join(tmpdir(), 'casteljau-chromium-'));
-  const context = await chromium.launchPersistentContext(dir, {
-    executablePath: chromiumPath,
-    args: [...chromiumArgs],
-  });
-  return {
-    context,
-    close: async () => {
-      await context.close();
-      rmSync(dir, { recursive: true, force: true });
-    },
-  };
-}
-
-/** The blank document every browser test animates in: one `#target` element. */
-export const blankDocument =
-  '<!doctype html><html><head><meta charset="utf-8"><title>casteljau</title></head>' +
-  '<body><div id="target" style="width:100px;height:100px"></div></body></html>';
 
 /** Opens a new page holding {@link blankDocument}, ready for `el.animate(...)`. */
 export async function openBlankPage(browser: Browser): Promise<Page> {
