@@ -295,6 +295,31 @@ for (let i = 0; i < timingCases.length; i += 100) {
   });
 }
 log(`timing: ${cases.length} cases, ${cases.reduce((s, c) => s + c.samples.length, 0)} samples`);
+// The exactness claim behind the timing grid: times on k * 1000/512 ms (and on the finer
+// 1000/2^20 ms) survive Chromium's ms -> s -> ms conversion and give progress t / d exactly;
+// decimal times such as k * 0.1 ms do not.
+const exact = {};
+{
+  const grid = [];
+  const fine = [];
+  const decimal = [];
+  const m = rng.int(512, 4096);
+  const gridDuration = (m * 1000) / 512;
+  for (let i = 0; i < 4000; i++) {
+    grid.push((rng.int(0, m - 1) * 1000) / 512);
+    fine.push((rng.int(0, m * 2048 - 1) * 1000) / 2 ** 20);
+    decimal.push(rng.int(0, 9999) * 0.1);
+  }
+  const [g, f, d] = await probeBatch(page, [
+    ['exactness', grid, gridDuration],
+    ['exactness', fine, gridDuration],
+    ['exactness', decimal, 1234.5],
+  ]);
+  Object.assign(exact, { grid: g, fine: f, decimal: d, gridDuration });
+  log(
+    `exactness: grid ${JSON.stringify(g)}, fine ${JSON.stringify(f)}, decimal ${JSON.stringify(d)}`,
+  );
+}
 await browser.close();
 
 // --- write ----------------------------------------------------------------------------------
@@ -346,7 +371,11 @@ writeJson(
       'el.animate([{opacity: 0}, {opacity: 1}], timing), pause(), playbackRate = r, then for each time: currentTime = time, ' +
       'effect.getComputedTiming(). Times are integer multiples of 1000/2^20 ms (dyadic seconds, exact in Chromium), ' +
       'mostly on the 1000/512 ms grid; some are 1 or 2 units (0.95 us, 1.9 us) from a boundary, inside and outside ' +
-      "Chromium's 1 us tolerance.",
+      "Chromium's 1 us tolerance. Check: of " +
+      `${exact.grid.of} random times k * 1000/512 ms, ${exact.grid.readBack} read back exactly from currentTime and ` +
+      `${exact.grid.progress} gave progress === time / duration (duration ${exact.gridDuration} ms); on the 1000/2^20 ms grid ` +
+      `${exact.fine.readBack} and ${exact.fine.progress} of ${exact.fine.of}; for decimal times k * 0.1 ms with duration 1234.5 ms ` +
+      `only ${exact.decimal.readBack} and ${exact.decimal.progress} of ${exact.decimal.of}.`,
   },
   { cases },
 );

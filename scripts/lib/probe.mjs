@@ -103,6 +103,23 @@ export function installProbe(durationMs) {
       id.cancel();
       return { inputs: ins, outputs: outs };
     },
+    /**
+     * How many of `times` survive the currentTime round trip exactly, and how many give a linear
+     * progress equal to the JS value time / duration computed in milliseconds.
+     */
+    exactness: (times, duration) => {
+      const a = el.animate(KF, { duration, fill: 'both' });
+      a.pause();
+      let readBack = 0;
+      let progress = 0;
+      for (const t of times) {
+        a.currentTime = t;
+        if (a.currentTime === t) readBack++;
+        if (a.effect.getComputedTiming().progress === t / duration) progress++;
+      }
+      a.cancel();
+      return { readBack, progress, of: times.length };
+    },
     /** effect.getTiming().easing after el.animate(..., { easing: text }), or null when it throws. */
     parse: (text) => {
       try {
