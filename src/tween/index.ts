@@ -1,3 +1,24 @@
+export { TweenBatch, type TweenBatchOptions } from './batch';
+export {
+  type Clock,
+  type FrameTimeSource,
+  type ManualClock,
+  manualClock,
+  type RafClockOptions,
+  rafClock,
+} from './clock';
+export { animate, documentScheduler } from './document';
+export type { Effect } from './effect';
+export { lerp, lerpArray } from './interpolate';
+export {
+  type EasingInput,
+  type FromTo,
+  type Keyframe,
+  KeyframeEffect,
+  type Keyframes,
+  type KeyframeValue,
+  type PropertyIndexedKeyframes,
+} from './keyframes';
 export type {
   ApexOptions,
   ProjectileArc,
@@ -5,3 +26,17 @@ export type {
   VelocityOptions,
 } from './projectile';
 export { projectileArc } from './projectile';
+export { retarget } from './retarget';
+export {
+  type AnimateOptions,
+  type FixedStep,
+  type LagSmoothing,
+  type PlayState,
+  Scheduler,
+  type SchedulerOptions,
+  type SchedulerSystem,
+  Tween,
+  type TweenCallback,
+} from './scheduler';
+export { type StaggerFrom, type StaggerFunction, type StaggerOptions, stagger } from './stagger';
+export { type Position, Timeline, type TimelineOptions, timeline } from './timeline';

@@ -1,0 +1,459 @@
+/**
+ * Keyframe effects on plain objects: Web Animations keyframes (web-animations-1 §5.3, "the
+ * effect value of a keyframe effect") for numeric properties and arrays of numbers.
+ */
+import type { BeforeFlagEasingFunction, EasingFunction } from '../easing/types';
+import { typeError } from '../internal/assert';
+import { resolveEasing } from '../timing/easing-input';
+import type { NormalizedTiming } from '../timing/types';
+import type { Effect } from './effect';
+import { lerp } from './interpolate';
+
+/** A keyframe value: a number, or an array of numbers animated element by element. */
+export type KeyframeValue = number | readonly number[];
+
+/** An easing as the user writes it: CSS text or a function. */
+export type EasingInput = string | EasingFunction | BeforeFlagEasingFunction;
+
+/** One keyframe of a keyframe list: property values plus an optional `offset` and `easing`. */
+export interface Keyframe {
+  /** Position in [0, 1] of this keyframe within the iteration; spaced evenly when omitted. */
+  readonly offset?: number | null | undefined;
+  /** Easing from this keyframe to the next (default linear). */
+  readonly easing?: EasingInput | undefined;
+  readonly [property: string]: KeyframeValue | EasingInput | null | undefined;
+}
+
+/**
+ * Property-indexed keyframes: each property lists its values (`{ x: [0, 100] }`; a single value
+ * is a "to" keyframe starting from the current value). `offset` and `easing` may be lists.
+ */
+export interface PropertyIndexedKeyframes {
+  readonly offset?: number | readonly (number | null)[] | null | undefined;
+  readonly easing?: EasingInput | readonly EasingInput[] | undefined;
+  readonly [property: string]:
+    | KeyframeValue
+    | readonly KeyframeValue[]
+    | EasingInput
+    | readonly EasingInput[]
+    | readonly (number | null)[]
+    | null
+    | undefined;
+}
+
+/** `{ from: { x: 0 }, to: { x: 100 } }`: either side may be omitted (it is then the current value). */
+export interface FromTo {
+  readonly from?: Readonly<Record<string, KeyframeValue>>;
+  readonly to?: Readonly<Record<string, KeyframeValue>>;
+}
+
+/** Every keyframe form `animate` accepts. */
+export type Keyframes = readonly Keyframe[] | PropertyIndexedKeyframes | FromTo;
+
+const FN = 'animate';
+
+/** A property's keyframe before the implicit ends are filled in. */
+interface RawKeyframe {
+  offset: number;
+  value: KeyframeValue | undefined; // undefined: the underlying value
+  easing: BeforeFlagEasingFunction | undefined;
+}
+
+function toEasing(input: unknown): BeforeFlagEasingFunction | undefined {
+  if (input === undefined || input === 'linear') return undefined;
+  if (typeof input !== 'string' && typeof input !== 'function') {
+    typeError(FN, 'easing', 'a CSS easing string or an easing function', input);
+  }
+  return resolveEasing(input as EasingInput, undefined).easing;
+}
+
+function isVector(value: unknown): value is readonly number[] {
+  return Array.isArray(value);
+}
+
+function checkValue(property: string, value: unknown): KeyframeValue {
+  if (typeof value === 'number') {
+    if (!Number.isFinite(value)) typeError(FN, `keyframes.${property}`, 'a finite number', value);
+    return value;
+  }
+  if (isVector(value)) {
+    for (const v of value) {
+      if (typeof v !== 'number' || !Number.isFinite(v)) {
+        typeError(FN, `keyframes.${property}`, 'an array of finite numbers', value);
+      }
+    }
+    return value;
+  }
+  return typeError(FN, `keyframes.${property}`, 'a number or an array of numbers', value);
+}
+
+/**
+ * web-animations-1 §5.3.3 "compute missing keyframe offsets": a missing first offset is 0, a
+ * missing last one 1 (a lone keyframe: 1), and the missing ones between two known offsets are
+ * spaced evenly. Throws a TypeError for offsets outside [0, 1] or out of order.
+ */
+function computeOffsets(offsets: readonly (number | null | undefined)[]): number[] {
+  const n = offsets.length;
+  const out: number[] = new Array(n);
+  let previous = 0;
+  for (let i = 0; i < n; i++) {
+    const o = offsets[i];
+    if (o === null || o === undefined) continue;
+    if (typeof o !== 'number' || !(o >= 0 && o <= 1)) {
+      typeError(FN, 'offset', 'a number in [0, 1]', o);
+    }
+    if (o < previous) typeError(FN, 'offset', `offsets in increasing order (≥ ${previous})`, o);
+    previous = o;
+  }
+  const known: (number | undefined)[] = offsets.map((o) => (typeof o === 'number' ? o : undefined));
+  if (known[n - 1] === undefined) known[n - 1] = 1;
+  if (n > 1 && known[0] === undefined) known[0] = 0;
+  let last = 0;
+  for (let i = 1; i < n; i++) {
+    if (known[i] === undefined) continue;
+    const a = known[last] as number;
+    const b = known[i] as number;
+    for (let j = last + 1; j < i; j++) out[j] = a + ((b - a) * (j - last)) / (i - last);
+    out[i] = b;
+    last = i;
+  }
+  out[0] = known[0] as number;
+  return out;
+}
+
+/** Splits any keyframe form into per-property keyframe lists. */
+function perProperty(keyframes: Keyframes): Map<string, RawKeyframe[]> {
+  const map = new Map<string, RawKeyframe[]>();
+  const push = (property: string, frame: RawKeyframe) => {
+    const list = map.get(property);
+    if (list) list.push(frame);
+    else map.set(property, [frame]);
+  };
+  if (typeof keyframes !== 'object' || keyframes === null) {
+    typeError(FN, 'keyframes', 'a keyframe list or a property-indexed keyframes object', keyframes);
+  }
+  if (Array.isArray(keyframes)) {
+    const list = keyframes as readonly Keyframe[];
+    if (list.length === 0) return map;
+    const offsets = computeOffsets(
+      list.map((k, i) => {
+        if (typeof k !== 'object' || k === null) typeError(FN, `keyframes[${i}]`, 'an object', k);
+        return k.offset;
+      }),
+    );
+    list.forEach((k, i) => {
+      const easing = toEasing(k.easing);
+      for (const property of Object.keys(k)) {
+        if (property === 'offset' || property === 'easing' || property === 'composite') continue;
+        const value = checkValue(property, k[property]);
+        push(property, { offset: offsets[i] as number, value, easing });
+      }
+    });
+    return map;
+  }
+  const record = keyframes as Readonly<Record<string, unknown>>;
+  const from = record.from;
+  const to = record.to;
+  const isShorthand = (v: unknown) =>
+    v === undefined || (typeof v === 'object' && v !== null && !Array.isArray(v));
+  if ((from !== undefined || to !== undefined) && isShorthand(from) && isShorthand(to)) {
+    const list: Keyframe[] = [];
+    if (from !== undefined) list.push({ ...(from as object), offset: 0 });
+    if (to !== undefined) list.push({ ...(to as object), offset: 1 });
+    for (const key of Object.keys(record)) {
+      if (key !== 'from' && key !== 'to')
+        typeError(FN, `keyframes.${key}`, 'absent next to from/to', record[key]);
+    }
+    return perProperty(list);
+  }
+  const offsetList = record.offset;
+  const easingList = record.easing;
+  for (const property of Object.keys(record)) {
+    if (property === 'offset' || property === 'easing' || property === 'composite') continue;
+    const raw = record[property];
+    // A list of keyframe values: numbers, or arrays for an array property (`[[0, 0], [1, 2]]`);
+    // anything else is a single "to" value.
+    const values: readonly unknown[] =
+      Array.isArray(raw) &&
+      (raw.length === 0 || typeof raw[0] === 'number' || Array.isArray(raw[0]))
+        ? raw
+        : [raw];
+    const n = values.length;
+    if (n === 0) continue;
+    const offsets = computeOffsets(
+      values.map((_, i) =>
+        Array.isArray(offsetList)
+          ? offsetList[i]
+          : i === 0 && typeof offsetList === 'number'
+            ? offsetList
+            : null,
+      ),
+    );
+    values.forEach((v, i) => {
+      const e = Array.isArray(easingList)
+        ? easingList.length > 0
+          ? easingList[i % easingList.length]
+          : undefined
+        : easingList;
+      push(property, {
+        offset: offsets[i] as number,
+        value: checkValue(property, v),
+        easing: toEasing(e),
+      });
+    });
+  }
+  return map;
+}
+
+/**
+ * One property's keyframes after the implicit ends are filled in: offsets o[0] = 0 ≤ … ≤
+ * o[n−1] = 1, values (a vector property stores `dim` numbers per keyframe) and the easing of
+ * each interval. A velocity term `bump · p(1 − p)²` (used by `retarget`) may be added.
+ * @internal
+ */
+export class Channel {
+  readonly key: string;
+  /** 0 for a number property, else the array length. */
+  readonly dim: number;
+  readonly offsets: Float64Array;
+  readonly values: Float64Array;
+  readonly easings: (BeforeFlagEasingFunction | undefined)[];
+  /** Which keyframe values come from the underlying value (filled in at the first write). */
+  private readonly implicit: boolean[];
+  /** The value before the first write (restored by `clear`). */
+  readonly underlying: Float64Array;
+  captured = false;
+  /** Velocity correction per component (retarget), or undefined. */
+  bump: Float64Array | undefined;
+  private readonly n: number;
+  private readonly linear2: boolean;
+
+  constructor(key: string, frames: readonly RawKeyframe[], dim: number) {
+    this.key = key;
+    this.dim = dim;
+    const list = frames.slice();
+    const first = list[0];
+    const last = list[list.length - 1];
+    if (first?.offset !== 0) list.unshift({ offset: 0, value: undefined, easing: undefined });
+    if (last?.offset !== 1) list.push({ offset: 1, value: undefined, easing: undefined });
+    const n = list.length;
+    const width = dim === 0 ? 1 : dim;
+    this.n = n;
+    this.offsets = new Float64Array(n);
+    this.values = new Float64Array(n * width);
+    this.implicit = [];
+    this.easings = [];
+    this.underlying = new Float64Array(width);
+    for (let i = 0; i < n; i++) {
+      const frame = list[i] as RawKeyframe;
+      this.offsets[i] = frame.offset;
+      this.easings.push(frame.easing);
+      this.implicit.push(frame.value === undefined);
+      if (frame.value !== undefined) {
+        if (dim === 0) this.values[i] = frame.value as number;
+        else this.values.set(frame.value as readonly number[], i * width);
+      }
+    }
+    this.linear2 = n === 2 && dim === 0 && this.easings[0] === undefined;
+  }
+
+  /** Reads the underlying value and fills the implicit keyframes with it. */
+  capture(target: Record<string, unknown>): void {
+    const current = target[this.key];
+    if (this.dim === 0) {
+      const v = typeof current === 'number' ? current : 0;
+      this.underlying[0] = v;
+      for (let i = 0; i < this.n; i++) if (this.implicit[i]) this.values[i] = v;
+    } else {
+      const width = this.dim;
+      const array =
+        Array.isArray(current) || ArrayBuffer.isView(current)
+          ? (current as ArrayLike<number>)
+          : undefined;
+      for (let k = 0; k < width; k++) {
+        const v = array && typeof array[k] === 'number' ? (array[k] as number) : 0;
+        this.underlying[k] = v;
+        for (let i = 0; i < this.n; i++) if (this.implicit[i]) this.values[i * width + k] = v;
+      }
+      if (!array || array.length < width) target[this.key] = Array.from(this.underlying);
+    }
+    this.captured = true;
+  }
+
+  /** The interval index for iteration progress p (web-animations-1 §5.3.4 step 9–11). */
+  interval(p: number): number {
+    const o = this.offsets;
+    const n = this.n;
+    if (p >= 1) return n - 2;
+    let j = 0;
+    while (j < n - 2 && o[j + 1] <= p) j++;
+    return j;
+  }
+
+  /** The eased interval progress and interval for iteration progress p. */
+  private local(p: number, j: number): number {
+    const o0 = this.offsets[j] as number;
+    const o1 = this.offsets[j + 1] as number;
+    if (o1 === o0) return p < o0 ? 0 : 1;
+    const t = (p - o0) / (o1 - o0);
+    const easing = this.easings[j];
+    return easing === undefined ? t : easing(t);
+  }
+
+  /** The value of component k at iteration progress p. */
+  valueAt(p: number, k = 0): number {
+    const width = this.dim === 0 ? 1 : this.dim;
+    const j = this.interval(p);
+    const t = this.local(p, j);
+    let v = lerp(
+      this.values[j * width + k] as number,
+      this.values[(j + 1) * width + k] as number,
+      t,
+    );
+    const bump = this.bump;
+    if (bump !== undefined) v += (bump[k] as number) * p * (1 - p) * (1 - p);
+    return v;
+  }
+
+  /** Writes the value for iteration progress p into `target`. */
+  write(target: Record<string, unknown>, p: number): void {
+    if (!this.captured) this.capture(target);
+    if (this.linear2 && this.bump === undefined) {
+      target[this.key] = lerp(this.values[0] as number, this.values[1] as number, p);
+      return;
+    }
+    if (this.dim === 0) {
+      target[this.key] = this.valueAt(p);
+      return;
+    }
+    const array = target[this.key] as number[];
+    for (let k = 0; k < this.dim; k++) array[k] = this.valueAt(p, k);
+  }
+
+  /** Puts the underlying value back. */
+  restore(target: Record<string, unknown>): void {
+    if (!this.captured) return;
+    if (this.dim === 0) target[this.key] = this.underlying[0];
+    else {
+      const array = target[this.key] as number[];
+      for (let k = 0; k < this.dim; k++) array[k] = this.underlying[k] as number;
+    }
+  }
+
+  /**
+   * d(value)/dp of component k at iteration progress p: the interval's slope times its easing's
+   * derivative, plus the velocity term's. `derivative` gives the easing derivative of interval j.
+   */
+  slope(p: number, k: number, derivative: (j: number, t: number) => number): number {
+    const width = this.dim === 0 ? 1 : this.dim;
+    const j = this.interval(p);
+    const o0 = this.offsets[j] as number;
+    const o1 = this.offsets[j + 1] as number;
+    let s = 0;
+    if (o1 !== o0) {
+      const t = (p - o0) / (o1 - o0);
+      const delta =
+        (this.values[(j + 1) * width + k] as number) - (this.values[j * width + k] as number);
+      const e = this.easings[j] === undefined ? 1 : derivative(j, t);
+      s = (delta * e) / (o1 - o0);
+    }
+    const bump = this.bump;
+    if (bump !== undefined) s += (bump[k] as number) * (1 - p) * (1 - 3 * p);
+    return s;
+  }
+}
+
+/**
+ * A keyframe effect on a plain object (any object with numeric properties, an array, a typed
+ * array): Web Animations' `KeyframeEffect` with composite `replace`.
+ *
+ * Keyframe forms: a list (`[{ x: 0 }, { x: 100, offset: 0.7, easing: 'ease-in' }, { x: 50 }]`),
+ * property-indexed (`{ x: [0, 100], y: 50 }`, `offset` and `easing` may be lists), and
+ * `{ from, to }`. A property without a keyframe at offset 0 (or 1) starts (or ends) at its
+ * underlying value: the value the property holds just before the effect's first write.
+ * Array-valued properties (`{ position: [[0, 0], [10, 5]] }`) are written element by element
+ * into the existing array. Between keyframes values are `lerp(a, b, easing(t))`, exact at the
+ * keyframes, extrapolated along the first/last interval when an easing overshoots.
+ *
+ * Throws TypeError naming the keyframe and value for a non-finite or non-numeric value, an
+ * offset outside [0, 1] or out of order, a bad easing, or a property the target does not hold
+ * as a number (or array) when it needs its underlying value.
+ */
+export class KeyframeEffect implements Effect {
+  readonly target: object;
+  readonly timing: NormalizedTiming;
+  /** @internal */ readonly channels: Channel[];
+  private readonly record: Record<string, unknown>;
+
+  constructor(
+    target: object,
+    keyframes: Keyframes,
+    timing: NormalizedTiming,
+    channels?: Channel[],
+  ) {
+    if ((typeof target !== 'object' && typeof target !== 'function') || target === null) {
+      typeError(FN, 'target', 'an object', target);
+    }
+    this.target = target;
+    this.record = target as Record<string, unknown>;
+    this.timing = timing;
+    if (channels) {
+      this.channels = channels;
+      return;
+    }
+    this.channels = [];
+    for (const [key, frames] of perProperty(keyframes)) {
+      const vector = frames.find((f) => f.value !== undefined && isVector(f.value));
+      const dim = vector ? (vector.value as readonly number[]).length : 0;
+      for (const f of frames) {
+        const fv = f.value;
+        if (fv !== undefined && (isVector(fv) ? fv.length !== dim || dim === 0 : dim !== 0)) {
+          typeError(
+            FN,
+            `keyframes.${key}`,
+            `values of one shape (all numbers or arrays of length ${dim})`,
+            fv,
+          );
+        }
+      }
+      const needsUnderlying =
+        frames.length === 0 || frames[0]?.offset !== 0 || frames[frames.length - 1]?.offset !== 1;
+      if (needsUnderlying) {
+        const current = this.record[key];
+        const ok =
+          dim === 0
+            ? typeof current === 'number'
+            : Array.isArray(current) || ArrayBuffer.isView(current);
+        if (!ok) {
+          typeError(
+            FN,
+            `target.${key}`,
+            dim === 0 ? 'a number (the keyframes start or end at its current value)' : 'an array',
+            current,
+          );
+        }
+      }
+      this.channels.push(new Channel(key, frames, dim));
+    }
+  }
+
+  apply(progress: number): void {
+    const channels = this.channels;
+    const target = this.record;
+    for (let i = 0; i < channels.length; i++) (channels[i] as Channel).write(target, progress);
+  }
+
+  clear(): void {
+    const channels = this.channels;
+    for (let i = channels.length - 1; i >= 0; i--) (channels[i] as Channel).restore(this.record);
+  }
+
+  /** The current value of `key` at iteration progress p (a copy for arrays), or undefined. */
+  valueAt(key: string, p: number): KeyframeValue | undefined {
+    const channel = this.channels.find((c) => c.key === key);
+    if (!channel) return undefined;
+    if (!channel.captured) channel.capture(this.record);
+    if (channel.dim === 0) return channel.valueAt(p);
+    return Array.from({ length: channel.dim }, (_, k) => channel.valueAt(p, k));
+  }
+}

@@ -1,0 +1,1127 @@
+/**
+ * The scheduler: one timeline of animations driven by one clock.
+ *
+ * ## How a new kind of animated effect plugs in (the extension point)
+ * Write an `Effect` (`./effect`): a `timing` (a `normalizeTiming` result) plus
+ * `apply(progress, iteration, forwards)` and `clear()`. `scheduler.play(effect)` returns a
+ * `Tween` that runs it with the full Web Animations model (delay, iterations, direction, fill,
+ * playback rate, pause/seek/reverse/finish/cancel, callbacks, `finished`). The scheduler owns
+ * the time; the effect only writes. `animate` (keyframe effects), `timeline()`, `followPath`
+ * and the DOM targets are all built this way. Work that is not a timed effect (a particle
+ * system, a physics step) attaches with `scheduler.attach({ update(time) {…} })` and is called
+ * once per tick after the tweens have written.
+ *
+ * ## Per tick (`tick(clockTime)` / `advance(dt)`)
+ * 1. The clock time becomes the scheduler time through the lag policy and the time scale (and,
+ *    in fixed-step mode, is consumed in whole steps, each of which runs 2–5).
+ * 2. Sleepers whose wake time has come (a delay ending, an end delay ending) and pending tweens
+ *    (created or played since the last tick: their start time resolves now, Web Animations'
+ *    pending play) join the dense active array.
+ * 3. One pass over the dense active array writes every value. A tween strictly inside its
+ *    active interval takes the fast path (the spec's arithmetic inlined, no allocation, no
+ *    call but the easing and `effect.apply`); anything at or past a boundary takes the full
+ *    `computeTiming` path, which also moves the tween: on to the sleep heap (nothing to do until
+ *    a known time), out of the scheduler (finished, paused, held at rate 0) or nowhere (still
+ *    active). Removal is swap-remove, so a released tween leaves no reference behind.
+ * 4. Attached systems update.
+ * 5. Callbacks run, in the order their tweens were sampled, each in its own try/catch; an
+ *    error goes to `onError` and every other callback still runs. They all see the same
+ *    `scheduler.time`.
+ *
+ * ## Rules (tested in test/tween/scheduler.test.ts)
+ * - All callbacks of one tick see the same time; they run after every write of the tick.
+ * - A tween created, played or seeked during a tick (in a callback) is first sampled on the
+ *   next tick. A new tween's start time is the time of the first tick after its creation, so
+ *   it is first sampled at local time 0 (`startTime` can be set to override this).
+ * - A cancelled tween never writes again (`cancel()` itself restores the values from before
+ *   the tween's first write, as Web Animations removes a cancelled effect).
+ * - Time that jumps backwards or far ahead follows the lag policy: `'none'` passes it through
+ *   (the scheduler time stays an affine function of the clock time); `{ threshold, adjusted }`
+ *   credits only `adjusted` ms for a step larger than `threshold` or negative.
+ * - Tweens with no callbacks, no `finished` and no reference from user code are garbage as
+ *   soon as they finish.
+ */
+import { assertFinite, assertPositive, rangeError, typeError } from '../internal/assert';
+import { computeTiming, createComputedTiming } from '../timing/compute';
+import { normalizeTiming } from '../timing/normalize';
+import type { ComputedTiming, ComputeTimingOptions, EffectTiming } from '../timing/types';
+import type { Clock } from './clock';
+import type { Effect } from './effect';
+import { KeyframeEffect, type Keyframes } from './keyframes';
+
+/** A tween callback; `this`-free, receives the tween. */
+export type TweenCallback = (tween: Tween) => void;
+
+/** Web Animations `AnimationPlayState` (no pending pause: `pause()` is immediate here). */
+export type PlayState = 'idle' | 'running' | 'paused' | 'finished';
+
+/** GSAP-style lag smoothing: a clock step above `threshold` ms (or negative) counts as `adjusted` ms. */
+export interface LagSmoothing {
+  readonly threshold: number;
+  readonly adjusted: number;
+}
+
+/** Fixed-step mode: the scheduler time moves in whole steps of `step` ms. */
+export interface FixedStep {
+  /** Step length in ms (e.g. 1000 / 60). */
+  readonly step: number;
+  /** At most this many steps per tick (default 5); the rest of a longer gap is dropped. */
+  readonly maxSteps?: number;
+}
+
+export interface SchedulerOptions {
+  /** When given, the scheduler subscribes to it while it has work and unsubscribes when idle. */
+  readonly clock?: Clock;
+  /** Speed of the scheduler time relative to the clock (default 1; 0 freezes it). */
+  readonly timeScale?: number;
+  /** `'none'` (default: clock steps pass straight through, as CSS) or GSAP-style smoothing. */
+  readonly lag?: 'none' | LagSmoothing;
+  /** Deterministic fixed steps for games and replays. */
+  readonly fixedStep?: FixedStep;
+  /** Called after each fixed step (or each tick without fixed steps) with the time and step length. */
+  readonly onStep?: (time: number, step: number) => void;
+  /** Receives every error thrown by a callback, an effect or a system. Default: rethrown from a microtask. */
+  readonly onError?: (error: unknown, tween: Tween | undefined) => void;
+  /** Timing defaults merged under every `animate` timing (e.g. `{ fill: 'forwards' }`). */
+  readonly defaults?: EffectTiming;
+  /** `'chromium'`: Chromium's timing tolerances and cubic-bezier solver (always the full path). */
+  readonly compat?: 'chromium';
+}
+
+/** The options of `animate` / `play`: the timing dictionary plus playback and callbacks. */
+export interface AnimateOptions extends EffectTiming {
+  /** Initial playback rate (default 1). */
+  readonly playbackRate?: number;
+  readonly onStart?: TweenCallback;
+  readonly onUpdate?: TweenCallback;
+  readonly onRepeat?: TweenCallback;
+  readonly onComplete?: TweenCallback;
+}
+
+/** Work that runs once per tick after the tweens (see `Scheduler.attach`). */
+export interface SchedulerSystem {
+  update(time: number): void;
+}
+
+const NOWHERE = 0;
+const ACTIVE = 1;
+const SLEEPING = 2;
+const PENDING = 3;
+
+const EV_START = 1;
+const EV_REPEAT = 2;
+const EV_UPDATE = 4;
+const EV_COMPLETE = 8;
+
+const FORWARD: ComputeTimingOptions = { playbackRate: 1 };
+const BACKWARD: ComputeTimingOptions = { playbackRate: -1 };
+const FORWARD_CHROMIUM: ComputeTimingOptions = { playbackRate: 1, compat: 'chromium' };
+const BACKWARD_CHROMIUM: ComputeTimingOptions = { playbackRate: -1, compat: 'chromium' };
+
+const DIRECTION_CODE = { normal: 0, reverse: 1, alternate: 2, 'alternate-reverse': 3 } as const;
+
+function abortError(): Error {
+  const message = 'Tween.cancel: the tween was cancelled';
+  if (typeof DOMException === 'function') return new DOMException(message, 'AbortError');
+  const error = new Error(message);
+  error.name = 'AbortError';
+  return error;
+}
+
+function invalidState(message: string): Error {
+  if (typeof DOMException === 'function') return new DOMException(message, 'InvalidStateError');
+  const error = new Error(message);
+  error.name = 'InvalidStateError';
+  return error;
+}
+
+function noop(): void {}
+
+/**
+ * A playing effect: Web Animations' `Animation` (start time, hold time, playback rate, play
+ * state, `finished`) with callbacks. Created by `Scheduler.animate` / `Scheduler.play`; the
+ * object is its own handle (when the scheduler releases it, nothing refers to it but you).
+ */
+export class Tween {
+  readonly scheduler: Scheduler;
+  /** @internal */ _effect: Effect;
+
+  // Web Animations state. NaN stands for "unresolved".
+  /** @internal */ _start = Number.NaN;
+  /** @internal */ _hold = Number.NaN;
+  /** @internal */ _rate: number;
+  /** @internal */ _pendingPlay = false;
+  /** @internal */ _previous = Number.NaN;
+
+  // Where the scheduler keeps it.
+  /** @internal */ _where = NOWHERE;
+  /** @internal */ _index = -1;
+  /** @internal */ _wake = 0;
+
+  // The fast path's copy of the timing.
+  /** @internal */ _fast = false;
+  /** @internal */ _lo = 0;
+  /** @internal */ _hi = 0;
+  /** @internal */ _delay = 0;
+  /** @internal */ _duration = 0;
+  /** @internal */ _iterationStart = 0;
+  /** @internal */ _activeDuration = 0;
+  /** @internal */ _direction = 0;
+  /** @internal */ _easing: (x: number, before?: boolean) => number;
+
+  // Sampling state.
+  /** @internal */ _iteration = Number.NaN;
+  /** @internal */ _started = false;
+  /** @internal */ _inEffect = false;
+  /** @internal */ _events = 0;
+  /** @internal */ _listens = 0;
+
+  private _onStart: TweenCallback | undefined;
+  private _onUpdate: TweenCallback | undefined;
+  private _onRepeat: TweenCallback | undefined;
+  private _onComplete: TweenCallback | undefined;
+  private _finished: Promise<Tween> | undefined;
+  private _resolve: ((tween: Tween) => void) | undefined;
+  private _reject: ((reason: unknown) => void) | undefined;
+
+  /** @internal Use `scheduler.play(effect)` or `scheduler.animate(…)`. */
+  constructor(scheduler: Scheduler, effect: Effect, playbackRate: number) {
+    this.scheduler = scheduler;
+    this._effect = effect;
+    this._rate = playbackRate;
+    this._easing = effect.timing.easing;
+    this._refresh();
+    if (effect.attach) effect.attach(() => this.invalidate());
+  }
+
+  /** The effect this tween plays. */
+  get effect(): Effect {
+    return this._effect;
+  }
+
+  get onStart(): TweenCallback | undefined {
+    return this._onStart;
+  }
+  /** Called on the tick the tween first enters its active phase after `play()`. */
+  set onStart(callback: TweenCallback | undefined) {
+    this._onStart = callback;
+    this._listen(EV_START, callback);
+  }
+  get onUpdate(): TweenCallback | undefined {
+    return this._onUpdate;
+  }
+  /** Called on every tick on which the tween wrote its effect. */
+  set onUpdate(callback: TweenCallback | undefined) {
+    this._onUpdate = callback;
+    this._listen(EV_UPDATE, callback);
+  }
+  get onRepeat(): TweenCallback | undefined {
+    return this._onRepeat;
+  }
+  /** Called on a tick on which the current iteration changed while the tween was active. */
+  set onRepeat(callback: TweenCallback | undefined) {
+    this._onRepeat = callback;
+    this._listen(EV_REPEAT, callback);
+  }
+  get onComplete(): TweenCallback | undefined {
+    return this._onComplete;
+  }
+  /** Called when the tween reaches its end (or its start when playing backwards), or on `finish()`. */
+  set onComplete(callback: TweenCallback | undefined) {
+    this._onComplete = callback;
+    this._listen(EV_COMPLETE, callback);
+  }
+
+  private _listen(bit: number, callback: TweenCallback | undefined): void {
+    if (callback !== undefined && typeof callback !== 'function') {
+      typeError('Tween', 'callback', 'a function or undefined', callback);
+    }
+    this._listens = callback ? this._listens | bit : this._listens & ~bit;
+  }
+
+  /**
+   * The current time (ms, in the effect's local time): the hold time when held, else
+   * `(scheduler.time − startTime) × playbackRate`; null when idle. Setting it seeks (the
+   * new value is written on the next tick). Throws a RangeError for a non-finite value.
+   */
+  get currentTime(): number | null {
+    if (!Number.isNaN(this._hold)) return this._hold;
+    if (Number.isNaN(this._start)) return null;
+    return (this.scheduler.time - this._start) * this._rate;
+  }
+  set currentTime(time: number | null) {
+    if (time === null) {
+      if (this.currentTime !== null) typeError('Tween.currentTime', 'time', 'a number', time);
+      return;
+    }
+    assertFinite('Tween.currentTime', 'time', time);
+    this._seek(time);
+    this._updateFinished(true);
+    this.scheduler._resample(this);
+  }
+
+  /** The start time in scheduler time (ms), or null while pending, paused or idle. Setting it resolves a pending play. */
+  get startTime(): number | null {
+    return !Number.isNaN(this._start) && !this._pendingPlay ? this._start : null;
+  }
+  set startTime(time: number | null) {
+    if (time === null) {
+      this._start = Number.NaN;
+      this._pendingPlay = false;
+      this.scheduler._remove(this);
+      return;
+    }
+    assertFinite('Tween.startTime', 'time', time);
+    this._pendingPlay = false;
+    this._start = time;
+    if (this._rate !== 0) this._hold = Number.NaN;
+    this._updateFinished(true);
+    this.scheduler._resample(this);
+  }
+
+  /** The playback rate (may be negative or 0). Setting it keeps the current time. */
+  get playbackRate(): number {
+    return this._rate;
+  }
+  set playbackRate(rate: number) {
+    assertFinite('Tween.playbackRate', 'rate', rate);
+    const previous = this.currentTime;
+    this._rate = rate;
+    if (previous !== null) this._seek(previous);
+    this._updateFinished(true);
+    this.scheduler._resample(this);
+  }
+
+  /** Web Animations play state. */
+  get playState(): PlayState {
+    const current = this.currentTime;
+    if (current === null && Number.isNaN(this._start) && !this._pendingPlay) return 'idle';
+    if (Number.isNaN(this._start) && !this._pendingPlay) return 'paused';
+    if (current !== null) {
+      if (this._rate > 0 && current >= this._effect.timing.endTime) return 'finished';
+      if (this._rate < 0 && current <= 0) return 'finished';
+    }
+    return 'running';
+  }
+
+  /** Whether a play is waiting for the next tick to resolve its start time. */
+  get pending(): boolean {
+    return this._pendingPlay;
+  }
+
+  /**
+   * A promise that resolves with the tween when it finishes, and rejects with an `AbortError`
+   * when it is cancelled (the rejection is marked handled). A new promise replaces a settled
+   * one when the tween plays again. Created on first access only.
+   */
+  get finished(): Promise<Tween> {
+    if (this._finished === undefined) {
+      this._finished = new Promise<Tween>((resolve, reject) => {
+        this._resolve = resolve;
+        this._reject = reject;
+      });
+      this._finished.catch(noop);
+      if (this.playState === 'finished') this._settle(true);
+    }
+    return this._finished;
+  }
+
+  /**
+   * Plays (web-animations-1 §4.4.4, with auto-rewind): a tween at or past its end (or, playing
+   * backwards, at or before 0) or idle restarts from the beginning (the end backwards). The
+   * start time resolves on the next tick. Throws InvalidStateError to play an infinite effect
+   * backwards from idle.
+   */
+  play(): void {
+    const end = this._effect.timing.endTime;
+    const current = this.currentTime;
+    let seek = Number.NaN;
+    if (this._rate > 0 && (current === null || current < 0 || current >= end)) seek = 0;
+    else if (this._rate < 0 && (current === null || current <= 0 || current > end)) {
+      if (end === Number.POSITIVE_INFINITY) {
+        throw invalidState('Tween.play: cannot play an infinite effect backwards from its end');
+      }
+      seek = end;
+    } else if (this._rate === 0 && current === null) seek = 0;
+    if (!Number.isNaN(seek)) {
+      this._hold = seek;
+      this._started = false;
+      this._iteration = Number.NaN;
+    }
+    const running = Number.isNaN(this._hold) && !Number.isNaN(this._start);
+    if (running && !this._pendingPlay) return;
+    if (!Number.isNaN(this._hold)) this._start = Number.NaN;
+    if (this._resolve === undefined && this._finished !== undefined) this._finished = undefined;
+    this._pendingPlay = true;
+    this.scheduler._enqueuePending(this);
+  }
+
+  /**
+   * Pauses at the current time (immediately: the hold time is the current time at
+   * `scheduler.time`). An idle tween pauses at its start (its end when the rate is negative).
+   */
+  pause(): void {
+    if (this.playState === 'paused') return;
+    let current = this.currentTime;
+    if (current === null) {
+      const end = this._effect.timing.endTime;
+      if (this._rate < 0 && end === Number.POSITIVE_INFINITY) {
+        throw invalidState('Tween.pause: cannot pause an infinite effect at its end');
+      }
+      current = this._rate < 0 ? end : 0;
+    }
+    this._pendingPlay = false;
+    this._hold = current;
+    this._start = Number.NaN;
+    this.scheduler._resample(this);
+  }
+
+  /** Reverses the playback rate and plays (the current time is kept). */
+  reverse(): void {
+    this.playbackRate = -this._rate;
+    this.play();
+  }
+
+  /**
+   * Jumps to the end (to 0 when the rate is negative), writes it now and completes now:
+   * `onComplete` runs synchronously and `finished` resolves. Throws InvalidStateError when the
+   * rate is 0 or the effect is infinite.
+   */
+  finish(): void {
+    const end = this._effect.timing.endTime;
+    if (this._rate === 0) throw invalidState('Tween.finish: the playback rate is 0');
+    if (this._rate > 0 && end === Number.POSITIVE_INFINITY) {
+      throw invalidState('Tween.finish: the effect is infinite');
+    }
+    const limit = this._rate > 0 ? end : 0;
+    this._seek(limit);
+    if (Number.isNaN(this._start) || this._pendingPlay) {
+      this._start = this.scheduler.time - limit / this._rate;
+      this._pendingPlay = false;
+    }
+    this._updateFinished(true);
+    this.scheduler._sampleNow(this);
+  }
+
+  /**
+   * Stops and forgets: the effect's values from before its first write are put back, the
+   * tween leaves the scheduler, `finished` rejects with an AbortError and no callback runs.
+   */
+  cancel(): void {
+    const scheduler = this.scheduler;
+    scheduler._remove(this);
+    if (this._inEffect) {
+      this._inEffect = false;
+      try {
+        this._effect.clear();
+      } catch (error) {
+        scheduler._report(error, this);
+      }
+    }
+    this._start = Number.NaN;
+    this._hold = Number.NaN;
+    this._pendingPlay = false;
+    this._started = false;
+    this._iteration = Number.NaN;
+    this._events = 0;
+    if (this._reject !== undefined) {
+      const reject = this._reject;
+      this._resolve = undefined;
+      this._reject = undefined;
+      this._finished = undefined;
+      reject(abortError());
+    }
+  }
+
+  /** Re-reads `effect.timing` (call after changing it; a timeline does it for you). */
+  invalidate(): void {
+    this._refresh();
+    this._updateFinished(false);
+    this.scheduler._resample(this);
+  }
+
+  /** @internal Replaces the effect (retarget) and restarts at local time 0 now. */
+  _replace(effect: Effect): void {
+    this._effect = effect;
+    this._refresh();
+    if (effect.attach) effect.attach(() => this.invalidate());
+    this._rate = 1;
+    this._hold = Number.NaN;
+    this._pendingPlay = false;
+    this._start = this.scheduler.time;
+    this._iteration = Number.NaN;
+    this._previous = Number.NaN;
+    if (this._resolve === undefined && this._finished !== undefined) this._finished = undefined;
+    this.scheduler._resample(this);
+  }
+
+  /** @internal Copies the timing into the fast path's fields. */
+  _refresh(): void {
+    const t = this._effect.timing;
+    const end = t.endTime;
+    this._easing = t.easing;
+    this._delay = t.delay;
+    this._duration = t.duration;
+    this._iterationStart = t.iterationStart;
+    this._activeDuration = t.activeDuration;
+    this._direction = DIRECTION_CODE[t.direction];
+    // The active interval (beforeActive, activeAfter) of web-animations-1 §4.6.7, open.
+    this._lo = Math.max(Math.min(t.delay, end), 0);
+    this._hi = Math.max(Math.min(t.delay + t.activeDuration, end), 0);
+    this._fast = false;
+  }
+
+  /** @internal Silently sets the current time (web-animations-1 §4.4.3). */
+  _seek(time: number): void {
+    if (!Number.isNaN(this._hold) || Number.isNaN(this._start) || this._rate === 0) {
+      this._hold = time;
+    } else {
+      this._start = this.scheduler.time - time / this._rate;
+    }
+    this._previous = Number.NaN;
+  }
+
+  /** @internal web-animations-1 §4.4.13 "update an animation's finished state" (no events). */
+  _updateFinished(didSeek: boolean): void {
+    if (!Number.isNaN(this._start) && !this._pendingPlay) {
+      const unconstrained = didSeek
+        ? (this.currentTime ?? 0)
+        : (this.scheduler.time - this._start) * this._rate;
+      const end = this._effect.timing.endTime;
+      const previous = this._previous;
+      if (this._rate > 0 && unconstrained >= end) {
+        this._hold = didSeek
+          ? unconstrained
+          : !Number.isNaN(previous)
+            ? Math.max(previous, end)
+            : end;
+      } else if (this._rate < 0 && unconstrained <= 0) {
+        this._hold = didSeek ? unconstrained : !Number.isNaN(previous) ? Math.min(previous, 0) : 0;
+      } else if (this._rate !== 0) {
+        if (didSeek && !Number.isNaN(this._hold)) {
+          this._start = this.scheduler.time - this._hold / this._rate;
+        }
+        this._hold = Number.NaN;
+      }
+    }
+    const current = this.currentTime;
+    this._previous = current === null ? Number.NaN : current;
+    if (this._resolve === undefined && this._finished !== undefined) {
+      // Settled earlier; a tween that is no longer finished gets a fresh promise on access.
+      if (this.playState !== 'finished') this._finished = undefined;
+    }
+  }
+
+  /** @internal Resolves (or rejects) the finished promise if one was handed out. */
+  _settle(resolve: boolean): void {
+    const settle = resolve ? this._resolve : this._reject;
+    this._resolve = undefined;
+    this._reject = undefined;
+    if (settle) settle(this);
+  }
+
+  /** @internal Runs the queued callbacks of this tick, each guarded. */
+  _dispatch(events: number): void {
+    const scheduler = this.scheduler;
+    if (events & EV_START && this._onStart) scheduler._call(this._onStart, this);
+    if (events & EV_REPEAT && this._onRepeat) scheduler._call(this._onRepeat, this);
+    if (events & EV_UPDATE && this._onUpdate) scheduler._call(this._onUpdate, this);
+    if (events & EV_COMPLETE) {
+      if (this._onComplete) scheduler._call(this._onComplete, this);
+      if (this.playState === 'finished') this._settle(true);
+    }
+  }
+}
+
+/**
+ * One timeline of tweens on one clock. Two schedulers never share state.
+ *
+ * Throws RangeError for a negative or non-finite `timeScale`, a bad lag policy or step.
+ */
+export class Scheduler {
+  /** The scheduler (timeline) time in ms: the time every tween's current time is measured on. */
+  time = 0;
+  /**
+   * Fixed-step mode: how far (0 ≤ alpha < 1, in steps) the clock is past the last step, for
+   * interpolating what you render between the previous and the current step. 0 otherwise.
+   */
+  alpha = 0;
+  /** Receives errors thrown by callbacks, effects and systems. */
+  onError: ((error: unknown, tween: Tween | undefined) => void) | undefined;
+  /** Called after each step's writes and callbacks (each fixed step, or each tick). */
+  onStep: ((time: number, step: number) => void) | undefined;
+  /** Timing defaults merged under every `animate` / `play` timing. */
+  readonly defaults: EffectTiming | undefined;
+
+  private readonly _clock: Clock | undefined;
+  private _stopClock: (() => void) | undefined;
+  private readonly _onFrame: (time: number) => void;
+  private _timeScale = 1;
+  private readonly _lag: LagSmoothing | undefined;
+  private readonly _step: number;
+  private readonly _maxSteps: number;
+  private readonly _compat: 'chromium' | undefined;
+
+  // Clock → time mapping: time = _timeBase + (clock − _clockBase) × timeScale.
+  private _ticked = false;
+  private _clockTime = 0;
+  private _clockBase = 0;
+  private _timeBase = 0;
+  // Fixed steps: time = _stepOrigin + _stepCount × step.
+  private _stepOrigin = 0;
+  private _stepCount = 0;
+
+  private readonly _active: Tween[] = [];
+  private readonly _heap: Tween[] = [];
+  private readonly _pending: Tween[] = [];
+  private readonly _queue: (Tween | null)[] = [];
+  private _queued = 0;
+  private _systems: SchedulerSystem[] = [];
+  private _ticking = false;
+  private readonly _out: ComputedTiming = createComputedTiming();
+
+  constructor(options: SchedulerOptions = {}) {
+    if (typeof options !== 'object' || options === null) {
+      typeError('Scheduler', 'options', 'an object', options);
+    }
+    this._clock = options.clock;
+    if (options.timeScale !== undefined) this.timeScale = options.timeScale;
+    const lag = options.lag ?? 'none';
+    if (lag !== 'none') {
+      if (typeof lag !== 'object' || lag === null) {
+        typeError('Scheduler', 'options.lag', '"none" or { threshold, adjusted }', lag);
+      }
+      assertPositive('Scheduler', 'options.lag.threshold', lag.threshold);
+      assertFinite('Scheduler', 'options.lag.adjusted', lag.adjusted);
+      if (lag.adjusted < 0) {
+        rangeError('Scheduler', 'options.lag.adjusted', 'a number ≥ 0', lag.adjusted);
+      }
+      this._lag = lag;
+    }
+    if (options.fixedStep !== undefined) {
+      assertPositive('Scheduler', 'options.fixedStep.step', options.fixedStep.step);
+      this._step = options.fixedStep.step;
+      const max = options.fixedStep.maxSteps ?? 5;
+      if (!Number.isInteger(max) || max < 1) {
+        rangeError('Scheduler', 'options.fixedStep.maxSteps', 'an integer ≥ 1', max);
+      }
+      this._maxSteps = max;
+    } else {
+      this._step = 0;
+      this._maxSteps = 0;
+    }
+    this.onError = options.onError;
+    this.onStep = options.onStep;
+    this.defaults = options.defaults;
+    this._compat = options.compat;
+    this._onFrame = (time: number) => this.tick(time);
+  }
+
+  /** Speed of scheduler time relative to clock time (≥ 0). Changing it never makes time jump. */
+  get timeScale(): number {
+    return this._timeScale;
+  }
+  set timeScale(scale: number) {
+    assertFinite('Scheduler.timeScale', 'scale', scale);
+    if (scale < 0) rangeError('Scheduler.timeScale', 'scale', 'a number ≥ 0', scale);
+    this._timeBase = this._mapped(this._clockTime);
+    this._clockBase = this._clockTime;
+    this._timeScale = scale;
+  }
+
+  /** How many tweens are active, sleeping or pending (those the scheduler holds a reference to). */
+  get size(): number {
+    return this._active.length + this._heap.length + this._pending.length;
+  }
+
+  /**
+   * Animates numeric properties (and arrays of numbers) of `target` with Web Animations
+   * keyframe semantics; see `KeyframeEffect` for the keyframe forms. `timing` is a duration in
+   * ms or an `AnimateOptions` dictionary; `defaults` are merged under it. The tween starts
+   * playing at once (its start time resolves on the next tick).
+   */
+  animate(target: object, keyframes: Keyframes, timing?: number | AnimateOptions): Tween {
+    const options = typeof timing === 'number' ? { duration: timing } : (timing ?? {});
+    const effect = new KeyframeEffect(target, keyframes, this.normalize(options));
+    return this.play(effect, options);
+  }
+
+  /**
+   * Plays any `Effect` (a timeline, a path follower, your own): returns its playing `Tween`.
+   * `options` carries the initial playback rate and the callbacks (its timing fields are not
+   * read: the effect has its own timing).
+   */
+  play(effect: Effect, options: AnimateOptions = {}): Tween {
+    if (typeof effect !== 'object' || effect === null || typeof effect.apply !== 'function') {
+      typeError('Scheduler.play', 'effect', 'an Effect', effect);
+    }
+    const rate = options.playbackRate ?? 1;
+    assertFinite('Scheduler.play', 'options.playbackRate', rate);
+    const tween = new Tween(this, effect, rate);
+    if (options.onStart) tween.onStart = options.onStart;
+    if (options.onUpdate) tween.onUpdate = options.onUpdate;
+    if (options.onRepeat) tween.onRepeat = options.onRepeat;
+    if (options.onComplete) tween.onComplete = options.onComplete;
+    tween.play();
+    return tween;
+  }
+
+  /** `normalizeTiming` of `timing` over this scheduler's `defaults`, with its compat mode. */
+  normalize(timing: EffectTiming | number) {
+    const input = typeof timing === 'number' ? { duration: timing } : timing;
+    const merged = this.defaults ? { ...this.defaults, ...input } : input;
+    return normalizeTiming(
+      merged,
+      this._compat === undefined ? undefined : { compat: this._compat },
+    );
+  }
+
+  /**
+   * Runs `system.update(time)` once per tick (per fixed step), after the tweens have written
+   * and before the callbacks. Returns a function that detaches it.
+   */
+  attach(system: SchedulerSystem): () => void {
+    if (typeof system !== 'object' || system === null || typeof system.update !== 'function') {
+      typeError('Scheduler.attach', 'system', 'an object with an update(time) method', system);
+    }
+    this._systems = [...this._systems, system];
+    this._wakeClock();
+    return () => {
+      this._systems = this._systems.filter((s) => s !== system);
+      this._sleepClock();
+    };
+  }
+
+  /**
+   * Advances the scheduler to the clock time `clockTime` (ms): maps it through the lag policy
+   * and time scale, then samples every tween once (in fixed-step mode, once per whole step).
+   * The first tick sets the scheduler time to `clockTime`. Throws a RangeError for a
+   * non-finite time and an Error when called from inside a tick.
+   */
+  tick(clockTime: number): void {
+    if (typeof clockTime !== 'number' || !Number.isFinite(clockTime)) {
+      rangeError('Scheduler.tick', 'clockTime', 'a finite number', clockTime);
+    }
+    if (this._ticking) throw new Error('Scheduler.tick: called from inside a tick');
+    if (!this._ticked) {
+      this._ticked = true;
+      this._clockBase = clockTime;
+      this._timeBase = clockTime;
+      this._stepOrigin = clockTime;
+      this._stepCount = 0;
+      if (this._step > 0) this.time = clockTime; // the first step comes one step later
+    } else if (this._lag !== undefined) {
+      const elapsed = clockTime - this._clockTime;
+      if (elapsed > this._lag.threshold || elapsed < 0) {
+        this._timeBase = this._mapped(this._clockTime) + this._lag.adjusted * this._timeScale;
+        this._clockBase = clockTime;
+      }
+    }
+    this._clockTime = clockTime;
+    const target = this._mapped(clockTime);
+    if (this._step > 0) {
+      const step = this._step;
+      let steps = 0;
+      while (this._stepOrigin + (this._stepCount + 1) * step <= target) {
+        if (steps === this._maxSteps) {
+          // Too far behind: drop the rest, keep the fraction (the clock mapping shifts).
+          const behind = target - (this._stepOrigin + this._stepCount * step);
+          const keep = behind % step;
+          this._timeBase -= behind - keep;
+          break;
+        }
+        this._stepCount++;
+        steps++;
+        this._run(this._stepOrigin + this._stepCount * step, step);
+      }
+      this.alpha = Math.max(0, (this._mapped(clockTime) - this.time) / step);
+    } else {
+      this._run(target, target - this.time);
+    }
+    this._sleepClock();
+  }
+
+  /** `tick(previous clock time + dt)`; before the first tick the previous clock time is 0. */
+  advance(dt: number): void {
+    assertFinite('Scheduler.advance', 'dt', dt);
+    this.tick(this._clockTime + dt);
+  }
+
+  private _mapped(clockTime: number): number {
+    return this._timeBase + (clockTime - this._clockBase) * this._timeScale;
+  }
+
+  /** One sampling pass at scheduler time `time`. */
+  private _run(time: number, step: number): void {
+    this._ticking = true;
+    this.time = time;
+    try {
+      const heap = this._heap;
+      while (heap.length > 0 && (heap[0] as Tween)._wake <= time) {
+        this._add(this._heapPop());
+      }
+      const pending = this._pending;
+      if (pending.length > 0) {
+        for (let i = 0; i < pending.length; i++) {
+          const tween = pending[i] as Tween;
+          tween._where = NOWHERE;
+          this._resolvePending(tween, time);
+          this._add(tween);
+        }
+        pending.length = 0;
+      }
+      this._sampleActive(time);
+      const systems = this._systems;
+      for (let i = 0; i < systems.length; i++) {
+        try {
+          (systems[i] as SchedulerSystem).update(time);
+        } catch (error) {
+          this._report(error, undefined);
+        }
+      }
+    } finally {
+      this._ticking = false;
+    }
+    this._flush();
+    if (this.onStep) {
+      try {
+        this.onStep(time, step);
+      } catch (error) {
+        this._report(error, undefined);
+      }
+    }
+  }
+
+  /** The hot loop: every active tween, fast path inside the active interval. */
+  private _sampleActive(time: number): void {
+    const active = this._active;
+    for (let i = 0; i < active.length; i++) {
+      const tween = active[i] as Tween;
+      const local = (time - tween._start) * tween._rate;
+      if (tween._fast && local > tween._lo && local < tween._hi) {
+        // web-animations-1 §4.8–§4.10 in the active phase, spec rules (equal to computeTiming).
+        const activeTime = local - tween._delay;
+        if (activeTime < tween._activeDuration) {
+          const overall = activeTime / tween._duration + tween._iterationStart;
+          const simple = overall % 1;
+          const iteration = Math.floor(overall);
+          const d = tween._direction;
+          const reversed = d === 1 || (d > 1 && (iteration % 2 !== 0) === (d === 2));
+          const progress = tween._easing(reversed ? 1 - simple : simple, false);
+          try {
+            tween._effect.apply(progress, iteration, tween._rate >= 0 !== reversed);
+          } catch (error) {
+            this._fail(tween, error);
+            i--;
+            continue;
+          }
+          let events = EV_UPDATE;
+          if (iteration !== tween._iteration) {
+            tween._iteration = iteration;
+            events |= EV_REPEAT;
+          }
+          events &= tween._listens;
+          if (events !== 0) this._enqueue(tween, events);
+          continue;
+        }
+      }
+      if (this._sampleSlow(tween, time)) i--;
+    }
+  }
+
+  /**
+   * The full path: resolves the finished state, computes the timing with `computeTiming`,
+   * writes or clears, queues events, and moves the tween. Returns true when it left the active
+   * array (so the caller revisits index `i`, now holding another tween).
+   */
+  private _sampleSlow(tween: Tween, time: number): boolean {
+    tween._updateFinished(false);
+    const local = tween.currentTime;
+    if (local === null) {
+      this._remove(tween);
+      return true;
+    }
+    const rate = tween._rate;
+    const backwards = rate < 0;
+    const options =
+      this._compat === 'chromium'
+        ? backwards
+          ? BACKWARD_CHROMIUM
+          : FORWARD_CHROMIUM
+        : backwards
+          ? BACKWARD
+          : FORWARD;
+    const out = computeTiming(tween._effect.timing, local, options, this._out);
+    let events = 0;
+    const progress = out.progress;
+    try {
+      if (progress === null) {
+        if (tween._inEffect) {
+          tween._inEffect = false;
+          tween._effect.clear();
+        }
+      } else {
+        const iteration = out.currentIteration ?? 0;
+        const forwardsIteration = out.currentDirection !== 'reverse';
+        tween._effect.apply(progress, iteration, !backwards === forwardsIteration);
+        tween._inEffect = true;
+        events |= EV_UPDATE;
+        if (out.phase === 'active') {
+          if (!tween._started) {
+            tween._started = true;
+            events |= EV_START;
+          } else if (iteration !== tween._iteration) {
+            events |= EV_REPEAT;
+          }
+          tween._iteration = iteration;
+        }
+      }
+    } catch (error) {
+      this._fail(tween, error);
+      return true;
+    }
+    const state = tween.playState;
+    let leaves = false;
+    if (state === 'finished') {
+      events |= EV_COMPLETE;
+      this._remove(tween);
+      leaves = true;
+    } else if (state !== 'running' || rate === 0) {
+      this._remove(tween); // paused or held: nothing changes until a control call
+      leaves = true;
+    } else if (out.phase === 'active') {
+      tween._fast = this._compat === undefined;
+    } else {
+      // Before or after the active interval: nothing changes until a boundary.
+      const timing = tween._effect.timing;
+      let wakeLocal: number;
+      if (!backwards) wakeLocal = local < tween._lo ? tween._lo : timing.endTime;
+      else wakeLocal = local > tween._hi ? tween._hi : 0;
+      const wake = tween._start + wakeLocal / rate;
+      if (wake > time) {
+        this._remove(tween);
+        tween._wake = wake;
+        this._heapPush(tween);
+        leaves = true;
+      }
+    }
+    events &= tween._listens | EV_COMPLETE;
+    if (events !== 0) this._enqueue(tween, events);
+    return leaves;
+  }
+
+  /** @internal Samples one tween right now (for `finish()`), then runs its callbacks. */
+  _sampleNow(tween: Tween): void {
+    if (this._ticking) {
+      this._resample(tween);
+      return;
+    }
+    this._ticking = true;
+    try {
+      this._add(tween);
+      this._sampleSlow(tween, this.time);
+    } finally {
+      this._ticking = false;
+    }
+    this._flush();
+  }
+
+  private _enqueue(tween: Tween, events: number): void {
+    if (tween._events === 0) {
+      const queue = this._queue;
+      if (this._queued < queue.length) queue[this._queued] = tween;
+      else queue.push(tween);
+      this._queued++;
+    }
+    tween._events |= events;
+  }
+
+  /** Runs the queued callbacks of the tick, then forgets the queue. */
+  private _flush(): void {
+    const queue = this._queue;
+    for (let i = 0; i < this._queued; i++) {
+      const tween = queue[i] as Tween;
+      queue[i] = null;
+      const events = tween._events;
+      tween._events = 0;
+      if (events !== 0) tween._dispatch(events);
+    }
+    this._queued = 0;
+  }
+
+  /** @internal A guarded callback. */
+  _call(callback: TweenCallback, tween: Tween): void {
+    try {
+      callback(tween);
+    } catch (error) {
+      this._report(error, tween);
+    }
+  }
+
+  /** @internal Reports an error through onError, or rethrows it from a microtask. */
+  _report(error: unknown, tween: Tween | undefined): void {
+    const handler = this.onError;
+    if (handler) {
+      try {
+        handler(error, tween);
+        return;
+      } catch (inner) {
+        queueMicrotask(() => {
+          throw inner;
+        });
+      }
+    }
+    queueMicrotask(() => {
+      throw error;
+    });
+  }
+
+  /** An effect threw: report it and stop that tween (it keeps its last values). */
+  private _fail(tween: Tween, error: unknown): void {
+    this._remove(tween);
+    tween._inEffect = false;
+    tween._start = Number.NaN;
+    tween._hold = Number.NaN;
+    tween._pendingPlay = false;
+    this._report(error, tween);
+  }
+
+  /** @internal The start time of a pending play resolves at `time` (the ready time). */
+  private _resolvePending(tween: Tween, time: number): void {
+    if (!tween._pendingPlay) return;
+    tween._pendingPlay = false;
+    if (!Number.isNaN(tween._hold)) {
+      tween._start = tween._rate === 0 ? time : time - tween._hold / tween._rate;
+      if (tween._rate !== 0) tween._hold = Number.NaN;
+    } else if (Number.isNaN(tween._start)) {
+      tween._start = time;
+    }
+    tween._updateFinished(false);
+  }
+
+  /** @internal Queues a play for the next tick. */
+  _enqueuePending(tween: Tween): void {
+    this._remove(tween);
+    tween._fast = false;
+    tween._where = PENDING;
+    tween._index = this._pending.length;
+    this._pending.push(tween);
+    this._wakeClock();
+  }
+
+  /** @internal The tween must be sampled on the next tick (it changed). */
+  _resample(tween: Tween): void {
+    tween._fast = false;
+    if (tween._where === PENDING) return;
+    if (tween._where === SLEEPING) this._remove(tween);
+    if (tween._where === NOWHERE) {
+      if (tween.playState === 'idle') return;
+      this._add(tween);
+    }
+  }
+
+  private _add(tween: Tween): void {
+    if (tween._where === ACTIVE) return;
+    tween._where = ACTIVE;
+    tween._index = this._active.length;
+    tween._fast = false;
+    this._active.push(tween);
+    this._wakeClock();
+  }
+
+  /** @internal Takes a tween out of whichever list holds it (a stale handle is a no-op). */
+  _remove(tween: Tween): void {
+    const where = tween._where;
+    if (where === NOWHERE) return;
+    const index = tween._index;
+    if (where === SLEEPING) this._heapRemove(index);
+    else {
+      const list = where === ACTIVE ? this._active : this._pending;
+      if (list[index] !== tween) return;
+      const last = list.pop() as Tween;
+      if (last !== tween) {
+        list[index] = last;
+        last._index = index;
+      }
+    }
+    tween._where = NOWHERE;
+    tween._index = -1;
+    tween._fast = false;
+  }
+
+  // A binary min-heap on `_wake`, each tween knowing its index (so removal is O(log n)).
+  private _heapPush(tween: Tween): void {
+    const heap = this._heap;
+    tween._where = SLEEPING;
+    heap.push(tween);
+    this._siftUp(heap.length - 1, tween);
+  }
+
+  private _heapPop(): Tween {
+    const heap = this._heap;
+    const top = heap[0] as Tween;
+    this._heapRemove(0);
+    top._where = NOWHERE;
+    top._index = -1;
+    return top;
+  }
+
+  private _heapRemove(index: number): void {
+    const heap = this._heap;
+    const last = heap.pop() as Tween;
+    if (index < heap.length) {
+      heap[index] = last;
+      last._index = index;
+      this._siftDown(index, last);
+      if (last._index === index) this._siftUp(index, last);
+    }
+  }
+
+  private _siftUp(start: number, tween: Tween): void {
+    const heap = this._heap;
+    let i = start;
+    while (i > 0) {
+      const parent = (i - 1) >> 1;
+      const above = heap[parent] as Tween;
+      if (above._wake <= tween._wake) break;
+      heap[i] = above;
+      above._index = i;
+      i = parent;
+    }
+    heap[i] = tween;
+    tween._index = i;
+  }
+
+  private _siftDown(start: number, tween: Tween): void {
+    const heap = this._heap;
+    const n = heap.length;
+    let i = start;
+    for (;;) {
+      let child = 2 * i + 1;
+      if (child >= n) break;
+      const right = child + 1;
+      if (right < n && (heap[right] as Tween)._wake < (heap[child] as Tween)._wake) child = right;
+      const below = heap[child] as Tween;
+      if (below._wake >= tween._wake) break;
+      heap[i] = below;
+      below._index = i;
+      i = child;
+    }
+    heap[i] = tween;
+    tween._index = i;
+  }
+
+  private _wakeClock(): void {
+    if (this._clock !== undefined && this._stopClock === undefined) {
+      this._stopClock = this._clock.start(this._onFrame);
+    }
+  }
+
+  private _sleepClock(): void {
+    if (this._stopClock !== undefined && this.size === 0 && this._systems.length === 0) {
+      const stop = this._stopClock;
+      this._stopClock = undefined;
+      stop();
+    }
+  }
+}
