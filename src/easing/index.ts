@@ -3,6 +3,8 @@ export { easingDerivative } from './derivative';
 export { ease, easeIn, easeInOut, easeOut, linear, stepEnd, stepStart } from './keywords';
 export type { LinearStop } from './linear';
 export { piecewiseLinear } from './linear';
+export { parseEasing, tryParseEasing } from './parse';
+export { serializeEasing } from './serialize';
 export { steps } from './steps';
 export type {
   BeforeFlagEasingFunction,

@@ -1,0 +1,297 @@
+/**
+ * Parsing CSS easing text into easing functions, accepting exactly what Chromium accepts as a
+ * Web Animations `easing` (`element.animate(…, { easing })`, `effect.updateTiming`).
+ */
+import { rangeError, typeError } from '../internal/assert';
+import {
+  type Cursor,
+  close,
+  isType,
+  MATH_FUNCTIONS,
+  mathValue,
+  NUMBER,
+  PERCENT,
+  peek,
+  skipWhitespace,
+} from './css-math';
+import { asciiLower, tokenize } from './css-tokens';
+import { cubicBezier } from './cubic-bezier';
+import { keywordEasing } from './keywords';
+import { linearFromPercentStops, type RawStop } from './linear';
+import { steps } from './steps';
+import type { BeforeFlagEasingFunction, CompatOptions, EasingKeyword, StepPosition } from './types';
+
+const FN = 'parseEasing';
+const INT_MAX = 2147483647;
+const KEYWORDS: readonly EasingKeyword[] = [
+  'linear',
+  'ease',
+  'ease-in',
+  'ease-out',
+  'ease-in-out',
+  'step-start',
+  'step-end',
+];
+const POSITIONS: readonly StepPosition[] = [
+  'jump-start',
+  'jump-end',
+  'jump-none',
+  'jump-both',
+  'start',
+  'end',
+];
+
+function cursor(text: string): Cursor {
+  const c: Cursor = {
+    tokens: tokenize(text),
+    i: 0,
+    depth: 0,
+    fail(reason: string, at = peek(c).start): never {
+      throw new SyntaxError(`${FN}: ${reason} at position ${at} in ${JSON.stringify(text)}`);
+    },
+  };
+  return c;
+}
+
+const isMath = (c: Cursor): boolean => {
+  const t = peek(c);
+  return t.type === 'function' && MATH_FUNCTIONS.has(asciiLower(t.value));
+};
+
+/**
+ * A `<number>` (a number token or a math function of number type), or undefined without
+ * consuming anything. `linear()` and `cubic-bezier()` resolve their numbers at parse time in
+ * Chromium, so a value that depends on the font size is rejected there.
+ */
+function tryNumber(c: Cursor, where: string): number | undefined {
+  skipWhitespace(c);
+  const t = peek(c);
+  if (t.type === 'number') {
+    c.i++;
+    return t.value;
+  }
+  if (!isMath(c)) return undefined;
+  const save = c.i;
+  const r = mathValue(c);
+  if (!isType(r, NUMBER)) {
+    c.i = save;
+    return undefined;
+  }
+  if (r.font)
+    c.fail(`${where} cannot use font-relative units (Chromium resolves it at parse time)`, t.start);
+  return r.value;
+}
+
+/** A `<percentage>` (token or math function of percentage type), as its number (50 for 50%). */
+function tryPercent(c: Cursor): number | undefined {
+  skipWhitespace(c);
+  const t = peek(c);
+  if (t.type === 'percentage') {
+    c.i++;
+    return t.value;
+  }
+  if (!isMath(c)) return undefined;
+  const save = c.i;
+  const r = mathValue(c);
+  if (!isType(r, PERCENT)) {
+    c.i = save;
+    return undefined;
+  }
+  if (r.font) c.fail('linear() cannot use font-relative units', t.start);
+  return r.value;
+}
+
+function comma(c: Cursor, what: string): void {
+  skipWhitespace(c);
+  const t = peek(c);
+  if (t.type !== ',') c.fail(`expected "," in ${what}`, t.start);
+  c.i++;
+}
+
+function parseCubicBezier(c: Cursor, options: CompatOptions | undefined): BeforeFlagEasingFunction {
+  const v: number[] = [];
+  for (let k = 0; k < 4; k++) {
+    if (k > 0) comma(c, 'cubic-bezier()');
+    skipWhitespace(c);
+    const at = peek(c).start;
+    const x = tryNumber(c, 'cubic-bezier()');
+    if (x === undefined) c.fail('expected a number in cubic-bezier()', at);
+    if ((k === 0 || k === 2) && !(x >= 0 && x <= 1)) {
+      c.fail(`cubic-bezier() x${k === 0 ? 1 : 2} must be in [0, 1], got ${x}`, at);
+    }
+    v.push(x);
+  }
+  close(c, 'cubic-bezier()');
+  return cubicBezier(v[0] as number, v[1] as number, v[2] as number, v[3] as number, options);
+}
+
+function parseSteps(c: Cursor, options: CompatOptions | undefined): BeforeFlagEasingFunction {
+  skipWhitespace(c);
+  const t = peek(c);
+  let count: number;
+  let rounded = false;
+  let resolved = true;
+  if (t.type === 'number') {
+    if (!t.integer || t.value < 1) c.fail('steps() needs a positive integer', t.start);
+    c.i++;
+    count = Math.min(t.value, INT_MAX);
+  } else if (isMath(c)) {
+    const r = mathValue(c);
+    if (!isType(r, NUMBER)) c.fail('steps() needs a number', t.start);
+    count = Math.round(r.value);
+    rounded = true;
+    resolved = !r.font;
+  } else {
+    return c.fail('steps() needs a positive integer', t.start);
+  }
+  let position: StepPosition = 'end';
+  skipWhitespace(c);
+  if (peek(c).type === ',') {
+    c.i++;
+    skipWhitespace(c);
+    const p = peek(c);
+    const name = p.type === 'ident' ? asciiLower(p.value) : '';
+    if (!POSITIONS.includes(name as StepPosition)) c.fail('expected a <step-position>', p.start);
+    position = name as StepPosition;
+    c.i++;
+  }
+  close(c, 'steps()');
+  // Chromium checks n ≥ 2 for jump-none on the value it can compute at parse time; a value that
+  // depends on the font size passes and is clamped at computed-value time, like every calc().
+  if (position === 'jump-none' && resolved && count < 2) {
+    c.fail('steps() with jump-none needs at least 2 steps', t.start);
+  }
+  if (rounded) count = Math.max(position === 'jump-none' ? 2 : 1, Math.min(count, INT_MAX));
+  return steps(count, position, options);
+}
+
+function parseLinearStop(c: Cursor): RawStop {
+  let output: number | undefined;
+  let a: number | undefined;
+  let b: number | undefined;
+  for (;;) {
+    skipWhitespace(c);
+    const t = peek(c);
+    if (t.type === ',' || t.type === ')' || t.type === 'eof') break;
+    // Chromium's ConsumeLinearStop order: a number, else one or two percentages. A second
+    // number is consumed and dropped before the percentage test, as Chromium does.
+    const v = tryNumber(c, 'linear()');
+    if (output === undefined && v !== undefined) {
+      output = v;
+      continue;
+    }
+    const p = tryPercent(c);
+    if (a === undefined && p !== undefined) {
+      a = p;
+      b = tryPercent(c);
+      continue;
+    }
+    c.fail('unexpected value in a linear() stop', t.start);
+  }
+  if (output === undefined) c.fail('a linear() stop needs a number');
+  return { output, a, b };
+}
+
+function parseLinear(
+  c: Cursor,
+  options: CompatOptions | undefined,
+  at: number,
+): BeforeFlagEasingFunction {
+  const stops: RawStop[] = [];
+  for (;;) {
+    stops.push(parseLinearStop(c));
+    skipWhitespace(c);
+    if (peek(c).type !== ',') break;
+    c.i++;
+  }
+  close(c, 'linear()');
+  if (stops.length < 2) c.fail('linear() needs at least 2 stops (Chromium 156)', at);
+  return linearFromPercentStops(stops, options);
+}
+
+function parse(text: string, options: CompatOptions | undefined): BeforeFlagEasingFunction {
+  const c = cursor(text);
+  skipWhitespace(c);
+  const t = peek(c);
+  let easing: BeforeFlagEasingFunction;
+  if (t.type === 'ident') {
+    const name = asciiLower(t.value) as EasingKeyword;
+    if (!KEYWORDS.includes(name)) c.fail(`unknown easing "${t.value}"`, t.start);
+    c.i++;
+    easing = keywordEasing(name, options);
+  } else if (t.type === 'function') {
+    const name = asciiLower(t.value);
+    c.i++;
+    if (name === 'cubic-bezier') easing = parseCubicBezier(c, options);
+    else if (name === 'steps') easing = parseSteps(c, options);
+    else if (name === 'linear') easing = parseLinear(c, options, t.start);
+    else return c.fail(`unknown easing function "${t.value}()"`, t.start);
+  } else {
+    return c.fail(t.type === 'eof' ? 'empty easing' : 'expected an easing', t.start);
+  }
+  skipWhitespace(c);
+  const end = peek(c);
+  if (end.type !== 'eof') c.fail('unexpected text after the easing', end.start);
+  return easing;
+}
+
+function checkOptions(options: CompatOptions | undefined): void {
+  if (options !== undefined && (typeof options !== 'object' || options === null)) {
+    typeError(FN, 'options', 'an object or undefined', options);
+  }
+  const compat = options?.compat;
+  if (compat !== undefined && compat !== 'chromium') {
+    rangeError(FN, 'options.compat', '"chromium" or undefined', compat);
+  }
+}
+
+/**
+ * Parses a CSS `<easing-function>` as a Web Animations `easing`: one of the keywords `linear`,
+ * `ease`, `ease-in`, `ease-out`, `ease-in-out`, `step-start`, `step-end`, or
+ * `cubic-bezier(x1, y1, x2, y2)`, `steps(n[, position])`, `linear(stops)`.
+ *
+ * Accepts what Chromium 156 accepts, which the tests check against Chromium itself: ASCII
+ * case-insensitive names, whitespace and comments anywhere between tokens, CSS escapes
+ * (`Ease\2d in-out`), numbers as CSS writes them (`.5`, `+1`, `1e-1`; numeric literals beyond
+ * ±3.4028234663852886e38 are clamped there, as Blink does), math functions in place of any
+ * number or percentage (`calc()` with `+ - * /` and parentheses, `min max clamp round mod rem
+ * abs sign sin cos tan asin acos atan atan2 pow sqrt hypot log exp progress`, `e pi infinity
+ * NaN`, typed units such as `calc(1s / 1ms)`), and an input that ends inside open parentheses
+ * (the end of input closes them). Computed-value rules as in Chromium: a math function's NaN
+ * becomes 0 and ±Infinity ±Number.MAX_VALUE; `steps(calc(x))` rounds x to the nearest integer
+ * and clamps it to [1, 2^31 − 1] (at least 2 with jump-none, `steps(calc(5 / 2))` = steps(3));
+ * cubic-bezier x values must be in [0, 1] even from calc() (Chromium rejects
+ * `cubic-bezier(calc(1.5), …)`, where WPT expects a clamp); `linear()` needs two stops.
+ *
+ * The result is described for `serializeEasing` and has its derivative registered. With
+ * `options.compat = 'chromium'` the cubic-bezier and linear() functions use Chromium's own
+ * arithmetic (bit-identical outputs); steps() and the keywords `linear`, `step-*` are identical
+ * in both modes.
+ *
+ * @throws SyntaxError quoting the text and the position (a UTF-16 offset) of the fault;
+ *   TypeError for a non-string text or bad options
+ * @see https://drafts.csswg.org/css-easing-2/#typedef-easing-function
+ */
+export function parseEasing(text: string, options?: CompatOptions): BeforeFlagEasingFunction {
+  if (typeof text !== 'string') typeError(FN, 'text', 'a string', text);
+  checkOptions(options);
+  return parse(text, options);
+}
+
+/**
+ * `parseEasing` for untrusted text: the easing, or `undefined` where `parseEasing` would throw
+ * a SyntaxError (or the text is not a string).
+ */
+export function tryParseEasing(
+  text: string,
+  options?: CompatOptions,
+): BeforeFlagEasingFunction | undefined {
+  if (typeof text !== 'string') return undefined;
+  checkOptions(options);
+  try {
+    return parse(text, options);
+  } catch (error) {
+    if (error instanceof SyntaxError) return undefined;
+    throw error;
+  }
+}
