@@ -180,7 +180,10 @@ export function calculateOverallProgress(
   let progress = 0;
   if (withinTolerance(iterationDuration, 0, rules.timeTolerance)) {
     if (phase !== 'before') progress = iterations;
-  } else if (activeTime === Number.POSITIVE_INFINITY && iterationDuration === Number.POSITIVE_INFINITY) {
+  } else if (
+    activeTime === Number.POSITIVE_INFINITY &&
+    iterationDuration === Number.POSITIVE_INFINITY
+  ) {
     // ∞/∞: the local time +∞ reached the end of an infinite active duration, so every
     // iteration has elapsed (Blink CHECK-fails here; the limit is the natural answer).
     progress = iterations;

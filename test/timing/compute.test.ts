@@ -324,6 +324,22 @@ describe('computeTiming: WPT timing-model vectors (transformed-progress.html)', 
   }
 });
 
+describe('computeTiming: WPT timing-model vectors through normalizeTiming and parseEasing', () => {
+  it('gives every expected progress with the easing given as CSS text', () => {
+    for (const test of wpt.timing_model) {
+      for (const compat of MODES) {
+        const timing = normalizeTiming(test.effect as EffectTiming, { compat });
+        for (const { currentTime, progress } of test.conditions) {
+          const r = computeTiming(timing, currentTime, { compat });
+          expect(r.progress, `${test.description}, ${compat ?? 'spec'} at ${currentTime}`).toBe(
+            progress,
+          );
+        }
+      }
+    }
+  });
+});
+
 describe('computeTiming: out parameter', () => {
   it('writes every field into out and returns it, equal to a fresh result', () => {
     const timing = normalizeTiming({

@@ -1,4 +1,6 @@
 import { describe, expect, it } from 'vitest';
+import { easeIn } from '../../src/easing/keywords';
+import { parseEasing } from '../../src/easing/parse';
 import type { EasingFunction } from '../../src/easing/types';
 import { normalizeTiming } from '../../src/timing/normalize';
 import type { EffectTiming } from '../../src/timing/types';
@@ -59,6 +61,40 @@ describe('normalizeTiming: defaults and derived times', () => {
     expect(normalizeTiming({ duration: 100, delay: -500, endDelay: -10 }).endTime).toBe(0);
   });
 
+  it("parses CSS text with parseEasing in the requested mode and keeps Chromium's text", () => {
+    const text = 'cubic-bezier(0.1, 0.7, 0.3, 0.9)';
+    const exact = parseEasing(text);
+    const chromium = parseEasing(text, { compat: 'chromium' });
+    const a = normalizeTiming({ easing: text });
+    const b = normalizeTiming({ easing: text }, { compat: 'chromium' });
+    const xs = [0, 0.1, 0.25, 0.5, 0.73, 0.9, 1];
+    expect(xs.map((x) => a.easing(x))).toEqual(xs.map((x) => exact(x)));
+    expect(xs.map((x) => b.easing(x))).toEqual(xs.map((x) => chromium(x)));
+    expect([a.easingText, b.easingText]).toEqual([text, text]);
+    expect(normalizeTiming({ easing: 'step-end' }).easingText).toBe('steps(1)');
+    expect(normalizeTiming({ easing: 'EASE-in' }).easingText).toBe('ease-in');
+    expect(normalizeTiming({ easing: 'linear(0, 0.25 75%, 1)' }).easingText).toBe(
+      'linear(0 0%, 0.25 75%, 1 100%)',
+    );
+  });
+
+  it('step easings keep the before flag', () => {
+    const t = normalizeTiming({ easing: 'steps(2, jump-start)' });
+    expect([
+      t.easing(0.5, false),
+      t.easing(0.5, true),
+      t.easing(0, true),
+      t.easing(0, false),
+    ]).toEqual([1, 0.5, 0, 0.5]);
+  });
+
+  it('serializes an easing function casteljau built', () => {
+    expect(normalizeTiming({ easing: easeIn }).easingText).toBe('ease-in');
+    expect(normalizeTiming({ easing: parseEasing('steps(3, jump-none)') }).easingText).toBe(
+      'steps(3, jump-none)',
+    );
+  });
+
   it('uses an easing function as it is and has no text for an unknown function', () => {
     const easing: EasingFunction = (x) => x * x;
     const t = normalizeTiming({ easing });
@@ -109,6 +145,7 @@ describe('normalizeTiming: rejects what Chromium rejects, with a TypeError namin
       'fill must be one of "none", "forwards", "backwards", "both", "auto", got "forward"',
     ],
     [{ easing: 5 }, 'easing must be a CSS easing function or an easing function, got 5'],
+    [{ easing: null }, 'easing must be a CSS easing function or an easing function, got null'],
   ];
   for (const [input, message] of cases) {
     it(`${JSON.stringify(input, (_k, v) => (typeof v === 'number' && !Number.isFinite(v) ? String(v) : v))}`, () => {
@@ -117,6 +154,32 @@ describe('normalizeTiming: rejects what Chromium rejects, with a TypeError namin
       );
     });
   }
+
+  it('rejects unparseable easing text with a TypeError quoting it, the SyntaxError as cause', () => {
+    for (const text of [
+      '',
+      'bogus',
+      'cubic-bezier(2, 0, 1, 1)',
+      'steps(0)',
+      'linear(1)',
+      'ease, linear',
+    ]) {
+      let caught: unknown;
+      try {
+        normalizeTiming({ easing: text });
+      } catch (error) {
+        caught = error;
+      }
+      expect(caught, text).toBeInstanceOf(TypeError);
+      const error = caught as TypeError;
+      expect(
+        error.message.startsWith(
+          `normalizeTiming: easing must be a CSS easing function or an easing function, got ${JSON.stringify(text)}: `,
+        ),
+      ).toBe(true);
+      expect(error.cause).toBeInstanceOf(SyntaxError);
+    }
+  });
 
   it('rejects a non-object', () => {
     expect(() => normalizeTiming(null as unknown as EffectTiming)).toThrow(
