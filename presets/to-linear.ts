@@ -2,8 +2,8 @@
  * Export of any continuous easing to a CSS `linear()` function within a stated accuracy.
  *
  * Algorithm: greedy farthest reach over a certified grid.
- * 1. Grid. Nodes xⱼ start at every 1/1000; a cell [xⱼ, xⱼ₊₁] of width h is halved (up to 12
- *    times, down to 1/1024000) while its *cell bound*
+ * 1. Grid. Nodes xⱼ start at every 1/1000; a cell [xⱼ, xⱼ₊₁] of width h is halved (up to 24
+ *    times, down to 1/(1000·2²⁴)) while its *cell bound*
  *        rⱼ = max(h·|f′(xⱼ₊₁) − f′(xⱼ)|/4, |f(xⱼ₊₁) − f(xⱼ) − h·(f′(xⱼ) + f′(xⱼ₊₁))/2|)
  *    exceeds accuracy/4. rⱼ bounds how far f strays from its own chord inside the cell: the
  *    first term is exact for a kink (h·|Δf′|·u(1 − u) ≤ h·|Δf′|/4) and twice the exact value
@@ -39,8 +39,11 @@ export interface ToLinearOptions {
 
 /** The coarse grid: 1/1000, i.e. percentages with one decimal. */
 const BASE = 1000;
-/** At most 12 halvings: the finest cell is 1/1024000 (percentages with 13 decimals at worst). */
-const DEPTH = 12;
+/**
+ * At most 24 halvings: the finest cell is 1/(1000·2²⁴) ≈ 6e−11, fine enough for circIn's vertical
+ * tangent at 1e−5; such a node prints with up to 25 decimals, ordinary ones with one.
+ */
+const DEPTH = 24;
 
 interface Grid {
   /** Node numerators over BASE·2^DEPTH: exact integers, so spacing compares exactly. */
@@ -123,6 +126,17 @@ function decimal(v: number, digits: number): string {
 }
 
 /**
+ * Node k's input in percent, k·100/UNIT = k/2^DEPTH/10: the division by 2^DEPTH is exact and the
+ * one by 10 correctly rounded, so the shortest round-trip text is the exact decimal whenever it
+ * has at most 17 digits (always, but for the deepest nodes), and without an exponent.
+ */
+function percent(k: number): string {
+  const p = k / 2 ** DEPTH / 10;
+  const s = String(p);
+  return s.includes('e') ? decimal(p, DEPTH + 1) : s;
+}
+
+/**
  * The shortest CSS `linear()` text (by the greedy algorithm above) whose piecewise-linear curve
  * stays within `accuracy` of `easing` everywhere on [0, 1], overshoot included; `undefined` when
  * more than `maxPoints` points are needed or no polyline on the grid certifies (a discontinuous
@@ -195,8 +209,7 @@ export function toLinear(
     if (prev === undefined || next === undefined) return out; // 0 % and 100 % are the defaults
     const k = g.n[v] ?? 0;
     if (k - (g.n[prev] ?? 0) === (g.n[next] ?? 0) - k) return out; // the fill-in spaces it evenly
-    // k/2^DEPTH/10 has at most DEPTH + 1 decimals, so toFixed(DEPTH + 1) prints it exactly.
-    return `${out} ${decimal(k / 2 ** DEPTH / 10, DEPTH + 1)}%`;
+    return `${out} ${percent(k)}%`;
   });
   return `linear(${parts.join(', ')})`;
 }
