@@ -1,3 +1,5 @@
+export type { AnimatableElement, DomAnimateOptions, DomKeyframes, DomValue } from './animate';
+export { animate, DomEffect, documentTimelineClock } from './animate';
 export type { ColorSpace, RgbaColor } from './color';
 export {
   colorInterpolator,

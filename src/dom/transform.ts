@@ -48,19 +48,6 @@ export const CHANNEL_UNIT: Readonly<Record<TransformChannel, CssUnit>> = {
   scaleY: '',
 };
 
-/** The identity value of each channel (0 for translations and angles, 1 for scales). */
-export const CHANNEL_IDENTITY: Readonly<Record<TransformChannel, number>> = {
-  x: 0,
-  y: 0,
-  z: 0,
-  rotate: 0,
-  skewX: 0,
-  skewY: 0,
-  scale: 1,
-  scaleX: 1,
-  scaleY: 1,
-};
-
 /** True when `name` is one of the nine transform channels. */
 export function isTransformChannel(name: string): name is TransformChannel {
   return Object.hasOwn(CHANNEL_UNIT, name);

@@ -79,7 +79,7 @@ export function formatDimension(value: number, unit: CssUnit): string {
 /**
  * A compiled dimension interpolator for progress p (any real: an overshooting easing
  * extrapolates). Same units: `a·(1−p) + b·p` in that unit, exact at p = 0 and p = 1. A unitless
- * zero takes the other end's unit (`0` → `10px`). Different units: `calc(a·(1−p)ua + b·p ub)`,
+ * zero takes the other end's unit (`0` → `10px`). Different units: `calc(a·(1−p)ua + b·p ub)` (a zero term dropped),
  * which is how CSS interpolates mixed lengths (CSS Values 4 §10.1). When neither end has a unit,
  * `fallbackUnit` is appended (`px` for lengths, `deg` for angles, `''` for plain numbers).
  */
@@ -103,7 +103,11 @@ export function dimensionInterpolator(
   return (p) => {
     if (p === 0) return formatDimension(a, ua);
     if (p === 1) return formatDimension(b, ub);
-    return `calc(${formatDimension(a * (1 - p), ua)} + ${formatDimension(b * p, ub)})`;
+    const va = a * (1 - p);
+    const vb = b * p;
+    if (va === 0) return formatDimension(vb, ub);
+    if (vb === 0) return formatDimension(va, ua);
+    return `calc(${formatDimension(va, ua)} + ${formatDimension(vb, ub)})`;
   };
 }
 
