@@ -69,8 +69,9 @@ function notInEffect(out: ComputedTiming): ComputedTiming {
  * current iteration counts as even (see docs/timing.md).
  *
  * When `out` is given every field of it is written and it is returned: no allocation.
- * Throws RangeError when `localTime` is NaN. Nothing else is re-validated: pass a
- * `normalizeTiming` result.
+ * Throws RangeError when `localTime` or `options.playbackRate` is NaN or `options.compat` is
+ * neither undefined nor "chromium". The timing is not re-validated: pass a `normalizeTiming`
+ * result.
  */
 export function computeTiming(
   timing: NormalizedTiming,
@@ -79,9 +80,19 @@ export function computeTiming(
   out?: ComputedTiming,
 ): ComputedTiming {
   const result = out ?? createComputedTiming();
-  const backwards =
-    options !== undefined && options.playbackRate !== undefined && options.playbackRate < 0;
-  const chromium = options !== undefined && options.compat === 'chromium';
+  let backwards = false;
+  let chromium = false;
+  if (options !== undefined) {
+    const { playbackRate, compat } = options;
+    if (playbackRate !== undefined) {
+      if (Number.isNaN(playbackRate))
+        rangeError('computeTiming', 'options.playbackRate', 'a number', playbackRate);
+      backwards = playbackRate < 0;
+    }
+    if (compat === 'chromium') chromium = true;
+    else if (compat !== undefined)
+      rangeError('computeTiming', 'options.compat', '"chromium" or undefined', compat);
+  }
   const rules = chromium ? CHROMIUM_RULES_SECONDS : SPEC_RULES;
   // Chromium keeps every time as double seconds (AnimationTimeDelta) and reports milliseconds.
   const scale = chromium ? 1000 : 1;

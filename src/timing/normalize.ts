@@ -3,7 +3,7 @@
  * `TimingInput::Update` do, fills in the defaults and computes the derived times once.
  */
 import type { BeforeFlagEasingFunction, EasingFunction } from '../easing/types';
-import { show, typeError } from '../internal/assert';
+import { rangeError, show, typeError } from '../internal/assert';
 import { resolveEasing } from './easing-input';
 import { calculateActiveDuration, calculateEndTime } from './model';
 import type {
@@ -61,7 +61,7 @@ function keyword<T extends string>(
  * Chromium throws TypeError for each of them.
  *
  * `options.compat: "chromium"` builds a string easing with `parseEasing(text, { compat })`, so
- * a cubic-bezier runs Chromium's own solver.
+ * a cubic-bezier runs Chromium's own solver (RangeError for any other `compat` value).
  */
 export function normalizeTiming(
   input: EffectTiming,
@@ -69,6 +69,10 @@ export function normalizeTiming(
 ): NormalizedTiming {
   if (typeof input !== 'object' || input === null)
     typeError(FN, 'input', 'an EffectTiming object', input);
+  const compat = options?.compat;
+  if (compat !== undefined && compat !== 'chromium') {
+    rangeError(FN, 'options.compat', '"chromium" or undefined', compat);
+  }
   const delay = finiteTime('delay', input.delay);
   const direction = keyword('direction', input.direction, DIRECTIONS, 'normal');
   const endDelay = finiteTime('endDelay', input.endDelay);
@@ -97,7 +101,7 @@ export function normalizeTiming(
   }
   const { easing, easingText } = resolveEasing(
     input.easing as string | EasingFunction | BeforeFlagEasingFunction | undefined,
-    options?.compat,
+    compat,
   );
 
   const activeDuration = calculateActiveDuration(duration, iterations);

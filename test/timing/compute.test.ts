@@ -1,7 +1,20 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
+import { parseEasing } from '../../src/easing/parse';
 import type { BeforeFlagEasingFunction } from '../../src/easing/types';
 import { computeTiming, createComputedTiming } from '../../src/timing/compute';
+import {
+  calculateActiveDuration,
+  calculateBeforeFlag,
+  calculateCurrentIteration,
+  calculateDirectedProgress,
+  calculateEndTime,
+  calculatePhase,
+  calculateSimpleIterationProgress,
+  isCurrentDirectionForwards,
+  snapLocalTime,
+  withinTolerance,
+} from '../../src/timing/model';
 import { normalizeTiming } from '../../src/timing/normalize';
 import type { ComputedTiming, EffectTiming, NormalizedTiming } from '../../src/timing/types';
 import wpt from '../fixtures/wpt-easing-vectors.json';
@@ -245,6 +258,15 @@ describe('computeTiming: infinite durations', () => {
       const minus = at({ duration: 1000, fill: 'backwards' }, Number.NEGATIVE_INFINITY, 1, compat);
       expect([minus.phase, minus.progress, minus.currentIteration]).toEqual(['before', 0, 0]);
     }
+  });
+  it('rejects a NaN playback rate and an unknown compat', () => {
+    const t = normalizeTiming({ duration: 1 });
+    expect(() => computeTiming(t, 0, { playbackRate: Number.NaN })).toThrow(
+      new RangeError('computeTiming: options.playbackRate must be a number, got NaN'),
+    );
+    expect(() => computeTiming(t, 0, { compat: 'gecko' as 'chromium' })).toThrow(
+      new RangeError('computeTiming: options.compat must be "chromium" or undefined, got "gecko"'),
+    );
   });
   it('rejects a NaN local time', () => {
     expect(() => at({ duration: 1 }, Number.NaN)).toThrow(
@@ -613,5 +635,48 @@ describe('computeTiming: chromium tolerances, each against the exact procedure',
     // active duration: ((0.3 / 1000) × 3) × 1000 = 0.9 in Chromium, 0.3 × 3 = 0.8999999999999999 exactly
     expect(at({ duration: 0.3, iterations: 3 }, 0, 1, 'chromium').activeDuration).toBe(0.9);
     expect(at({ duration: 0.3, iterations: 3 }, 0).activeDuration).toBe(0.8999999999999999);
+  });
+});
+
+describe('the examples of docs/timing.md', () => {
+  it('opening example', () => {
+    const timing = normalizeTiming({
+      duration: 1000,
+      iterations: 2,
+      direction: 'alternate',
+      fill: 'both',
+      easing: 'ease-out',
+    });
+    expect(computeTiming(timing, 1250).progress).toBe(parseEasing('ease-out')(0.75));
+    expect(computeTiming(timing, 1250).currentIteration).toBe(1);
+    expect(computeTiming(timing, 5000).phase).toBe('after');
+  });
+  it('computeTiming example', () => {
+    const t = normalizeTiming({ duration: 1000, fill: 'backwards' });
+    expect(computeTiming(t, 0, { playbackRate: -1 }).phase).toBe('before');
+    expect(computeTiming(t, 0).phase).toBe('active');
+  });
+  it('step examples', () => {
+    expect(calculateActiveDuration(0, Number.POSITIVE_INFINITY)).toBe(0);
+    expect(calculateEndTime(0, 1000, -2000)).toBe(0);
+    expect(snapLocalTime(999.9995, 0, 1000, false, 0.001)).toBe(1000);
+    expect(snapLocalTime(999.9995, 0, 1000, false, 0)).toBe(999.9995);
+    expect(calculatePhase(0, 0, 1000, true)).toBe('before');
+    expect(calculateSimpleIterationProgress(2, 'after', 2000, 2000, 2, 0)).toBe(1);
+    expect(calculateCurrentIteration('after', 2, 2, 1)).toBe(1);
+    expect(isCurrentDirectionForwards(1, 'alternate')).toBe(false);
+    expect(calculateDirectedProgress(0.25, false)).toBe(0.75);
+    expect([calculateBeforeFlag('before', true), calculateBeforeFlag('after', false)]).toEqual([
+      true,
+      true,
+    ]);
+    expect([calculateBeforeFlag('after', true), calculateBeforeFlag('before', false)]).toEqual([
+      false,
+      false,
+    ]);
+    expect([
+      withinTolerance(Number.POSITIVE_INFINITY, Number.POSITIVE_INFINITY, 0),
+      withinTolerance(1, 1.5, 0.4),
+    ]).toEqual([true, false]);
   });
 });

@@ -181,6 +181,14 @@ describe('normalizeTiming: rejects what Chromium rejects, with a TypeError namin
     }
   });
 
+  it('rejects an unknown compat mode', () => {
+    expect(() => normalizeTiming({}, { compat: 'webkit' as 'chromium' })).toThrow(
+      new RangeError(
+        'normalizeTiming: options.compat must be "chromium" or undefined, got "webkit"',
+      ),
+    );
+  });
+
   it('rejects a non-object', () => {
     expect(() => normalizeTiming(null as unknown as EffectTiming)).toThrow(
       new TypeError('normalizeTiming: input must be an EffectTiming object, got null'),
