@@ -18,6 +18,7 @@ import {
   denseInputs,
   KEYWORDS,
   linearInputs,
+  nextDouble,
   outsideInputs,
   PROBE_DURATION_MS,
   parseStrings,
@@ -255,22 +256,37 @@ describeBrowser('easing engine against live Chromium', () => {
   });
 
   it('the default mode is within 1e-12 of Chromium for linear() and outside [0, 1] for cubics', () => {
+    // At a jump of linear() (two stops at one position) the value is ill-conditioned in x:
+    // Chromium compares 100·x with the percentage, which moves the jump by up to an ulp
+    // (0.049999999999999996 · 100 = 5). There a match within 4 ulps of x is accepted, and
+    // counted so the test shows how often it happened.
     const failures: string[] = [];
+    let shifted = 0;
     for (const s of samples) {
       const cubicOutside = s.kind === 'cubic' && s.via === 'custom-property';
       if (s.kind !== 'linear' && !cubicOutside) continue;
       const f = parseEasing(s.easing);
       s.inputs.forEach((x, i) => {
-        const ours = f(x, s.before);
         const theirs = s.outputs[i] as number;
         const tol = 1e-12 * Math.max(1, Math.abs(theirs));
-        if (!(Math.abs(ours - theirs) <= tol)) {
-          failures.push(
-            `${s.easing} at ${x} (${s.via}): ours ${ours}, Chromium ${theirs}, tolerance ${tol}`,
-          );
+        const close = (v: number): boolean => Math.abs(v - theirs) <= tol;
+        const ours = f(x, s.before);
+        if (close(ours)) return;
+        if (s.kind === 'linear') {
+          for (let k = -4; k <= 4; k++) {
+            if (close(f(nextDouble(x, k), s.before))) {
+              shifted++;
+              return;
+            }
+          }
         }
+        failures.push(
+          `${s.easing} at ${x} (${s.via}): ours ${ours}, Chromium ${theirs}, tolerance ${tol}`,
+        );
       });
     }
+    if (shifted > 0)
+      console.log(`easing-live: ${shifted} linear() inputs matched within 4 ulps of a jump`);
     expect(failures, report('default linear()/outside', failures)).toEqual([]);
   });
 
