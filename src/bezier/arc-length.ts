@@ -6,7 +6,6 @@ import { GL4 } from '../internal/quadrature';
 import { unitTangentFlat } from './derivative';
 import { type Flat, toFlat } from './flat';
 import { evalFlat, zeros } from './kernel';
-import { segmentIntegral } from './length';
 import { speedAt, speedBreaks } from './speed';
 import type { AccuracyOptions, BezierPath, Curve, Mutable, Point } from './types';
 import { makePoint, readAccuracy, writePoint } from './validate';
@@ -18,6 +17,8 @@ export const DEFAULT_ARC_ACCURACY = 1e-8;
 const MAX_DEPTH = 30;
 /** An end speed below this fraction of the interval's mean speed counts as zero (cusp). */
 const ZERO_SPEED = 1e-6;
+/** Initial intervals per unit of segment parameter, before adaptive halving. */
+const INITIAL = 2;
 
 /**
  * A constant-speed parameterization: distance s ∈ [0, length] ↔ curve parameter.
@@ -62,51 +63,87 @@ interface Builder {
   flag: number[];
 }
 
-const va3 = zeros(3);
-const aa3 = zeros(3);
-
-/** Speed and tangential acceleration (B′·B″) of segment i at t. */
-function kinematics(f: Flat, i: number, t: number): [number, number] {
-  const n = f.deg[i];
-  evalFlat(f.hod, f.hoff[i], Math.max(n - 1, 0), t, va3);
-  evalFlat(f.hod2, f.h2off[i], Math.max(n - 2, 0), t, aa3);
-  const v = Math.sqrt(va3[0] * va3[0] + va3[1] * va3[1] + va3[2] * va3[2]);
-  return [v, va3[0] * aa3[0] + va3[1] * aa3[1] + va3[2] * aa3[2]];
-}
+const b1 = zeros(3);
+const b2 = zeros(3);
+const b3 = zeros(3);
 
 /**
- * Coefficients c1..c5 of the quintic Hermite τ(u) = Σ cₖuᵏ that inverts s(t) on one interval in
- * normalized units (u = (s − s₀)/ds, τ = (t − t₀)/dt): τ(0) = 0, τ(1) = 1, and its first and
- * second derivatives match t′(s) = 1/v and t″(s) = −(B′·B″)/v⁴ at both ends.
+ * Speed v = |B′| and its t-derivatives v′ = B′·B″/v and v″ = (|B″|² + B′·B‴)/v − (B′·B″)²/v³ of
+ * segment i at t, written to out[o], out[o + 1], out[o + 2].
  */
-function hermite(
+function kinematics(f: Flat, i: number, t: number, out: number[], o: number): void {
+  const n = f.deg[i];
+  evalFlat(f.hod, f.hoff[i], Math.max(n - 1, 0), t, b1);
+  evalFlat(f.hod2, f.h2off[i], Math.max(n - 2, 0), t, b2);
+  evalFlat(f.hod3, f.h3off[i], Math.max(n - 3, 0), t, b3);
+  const vv = b1[0] * b1[0] + b1[1] * b1[1] + b1[2] * b1[2];
+  const v = Math.sqrt(vv);
+  const d = b1[0] * b2[0] + b1[1] * b2[1] + b1[2] * b2[2];
+  const aa = b2[0] * b2[0] + b2[1] * b2[1] + b2[2] * b2[2];
+  const j = b1[0] * b3[0] + b1[1] * b3[1] + b1[2] * b3[2];
+  out[o] = v;
+  out[o + 1] = d / v;
+  out[o + 2] = (aa + j) / v - (d * d) / (vv * v);
+}
+
+/** Number of stored inverse coefficients per interval (c1..c7). */
+const K = 7;
+
+/**
+ * Coefficients c1..c7 of the septic Hermite τ(u) = Σ cₖuᵏ that inverts s(t) on one interval in
+ * normalized units (u = (s − s₀)/ds, τ = (t − t₀)/dt): τ(0) = 0, τ(1) = 1, and its first three
+ * derivatives match those of the exact inverse at both ends,
+ *   t′(s) = 1/v,  t″(s) = −v′/v³,  t‴(s) = (3v′² − v·v″)/v⁵   (v and its t-derivatives),
+ * scaled by ds/dt, ds²/dt and ds³/dt. Its error is O(ds⁸) and peaks near u = ½.
+ */
+function septic(
   ds: number,
   dt: number,
-  va: number,
-  aa: number,
-  vb: number,
-  ab: number,
+  ka: number[],
+  oa: number,
+  kb: number[],
+  ob: number,
   out: number[],
 ) {
+  const va = ka[oa];
+  const vb = kb[ob];
   const m0 = ds / (dt * va);
   const m1 = ds / (dt * vb);
-  const a0 = (-(ds * ds) * aa) / (dt * va * va * va * va);
-  const a1 = (-(ds * ds) * ab) / (dt * vb * vb * vb * vb);
-  const A = 1 - m0 - 0.5 * a0;
-  const B = m1 - m0 - a0;
-  const C = a1 - a0;
-  out[0] = m0;
-  out[1] = 0.5 * a0;
-  out[2] = 10 * A - 4 * B + 0.5 * C;
-  out[3] = -15 * A + 7 * B - C;
-  out[4] = 6 * A - 3 * B + 0.5 * C;
+  const a0 = (-(ds * ds) * ka[oa + 1]) / (dt * va * va * va);
+  const a1 = (-(ds * ds) * kb[ob + 1]) / (dt * vb * vb * vb);
+  const j0 =
+    (ds * ds * ds * (3 * ka[oa + 1] * ka[oa + 1] - va * ka[oa + 2])) /
+    (dt * (va * va * va * va * va));
+  const j1 =
+    (ds * ds * ds * (3 * kb[ob + 1] * kb[ob + 1] - vb * kb[ob + 2])) /
+    (dt * (vb * vb * vb * vb * vb));
+  const c1 = m0;
+  const c2 = 0.5 * a0;
+  const c3 = j0 / 6;
+  const A = 1 - c1 - c2 - c3;
+  const B = m1 - c1 - 2 * c2 - 3 * c3;
+  const C = a1 - 2 * c2 - 6 * c3;
+  const D = j1 - 6 * c3;
+  out[0] = c1;
+  out[1] = c2;
+  out[2] = c3;
+  out[3] = 35 * A - 15 * B + 2.5 * C - D / 6;
+  out[4] = -84 * A + 39 * B - 7 * C + 0.5 * D;
+  out[5] = 70 * A - 34 * B + 6.5 * C - 0.5 * D;
+  out[6] = -20 * A + 10 * B - 2 * C + D / 6;
 }
 
 function horner(c: ArrayLike<number>, k: number, u: number): number {
-  return u * (c[k] + u * (c[k + 1] + u * (c[k + 2] + u * (c[k + 3] + u * c[k + 4]))));
+  return (
+    u *
+    (c[k] +
+      u *
+        (c[k + 1] +
+          u * (c[k + 2] + u * (c[k + 3] + u * (c[k + 4] + u * (c[k + 5] + u * c[k + 6]))))))
+  );
 }
 
-const h5 = [0, 0, 0, 0, 0];
+const hc = zeros(K);
 
 function push(
   b: Builder,
@@ -116,7 +153,6 @@ function push(
   t0: number,
   dt: number,
   flag: number,
-  c: number[],
 ) {
   b.starts.push(s0);
   b.inv.push(1 / ds);
@@ -124,54 +160,88 @@ function push(
   b.dt.push(dt);
   b.seg.push(seg);
   b.flag.push(flag);
-  for (let k = 0; k < 5; k++) b.coef.push(flag === 0 ? c[k] : k === 0 ? 1 : 0);
+  for (let k = 0; k < K; k++) b.coef.push(flag === 0 ? hc[k] : k === 0 ? 1 : 0);
 }
 
+interface Refiner {
+  f: Flat;
+  i: number;
+  relTol: number;
+  invTol: number;
+  b: Builder;
+  /** Stack of end kinematics, three numbers per level. */
+  kin: number[];
+}
+
+/**
+ * Refines [ta, tb] (whose GL4 length is W and whose end kinematics are at kin[ka], kin[kb]) and
+ * appends its accepted intervals; returns the accepted length.
+ */
 function refine(
-  f: Flat,
-  i: number,
+  r: Refiner,
   ta: number,
   tb: number,
   W: number,
-  relTol: number,
-  invTol: number,
+  ka: number,
+  kb: number,
   s0: number,
-  b: Builder,
   depth: number,
 ): number {
   if (!(W > 0)) return 0;
+  const { f, i, kin } = r;
   const dt = tb - ta;
-  const [va, aa] = kinematics(f, i, ta);
-  const [vb, ab] = kinematics(f, i, tb);
-  const zeroA = va * dt <= ZERO_SPEED * W;
-  const zeroB = vb * dt <= ZERO_SPEED * W;
+  const zeroA = kin[ka] * dt <= ZERO_SPEED * W;
+  const zeroB = kin[kb] * dt <= ZERO_SPEED * W;
   let split = 0.5 * (ta + tb);
   let hermiteOk = false;
   if (!zeroA && !zeroB) {
-    hermite(W, dt, va, aa, vb, ab, h5);
-    const tg = ta + dt * horner(h5, 0, 0.5);
-    if (tg > ta && tg < tb) {
+    septic(W, dt, kin, ka, kin, kb, hc);
+    const tg = ta + dt * horner(hc, 0, 0.5);
+    // Split where the inverse puts the middle distance: the two halves then serve both as the
+    // accuracy check and as the children's lengths.
+    if (tg > ta + 0.125 * dt && tg < tb - 0.125 * dt) {
       split = tg;
       hermiteOk = true;
     }
   }
-  const A = segmentIntegral(f, i, ta, split, GL4);
-  const B = segmentIntegral(f, i, split, tb, GL4);
+  const A = gl4(f, i, ta, split);
+  const B = gl4(f, i, split, tb);
   const ds = A + B;
-  const lengthOk = Math.abs(ds - W) <= relTol * W;
-  const inverseOk = hermiteOk && Math.abs(A - B) <= 2 * invTol;
+  const lengthOk = Math.abs(ds - W) <= r.relTol * W;
+  const inverseOk = hermiteOk && Math.abs(A - B) <= 2 * r.invTol;
   if ((lengthOk && (inverseOk || zeroA || zeroB)) || depth >= MAX_DEPTH) {
     let flag = 0;
     if (!inverseOk) flag = zeroA && !zeroB ? 1 : zeroB && !zeroA ? 2 : 3;
-    if (flag === 0) hermite(ds, dt, va, aa, vb, ab, h5);
-    push(b, i, s0, ds, ta, dt, flag, h5);
+    if (flag === 0) septic(ds, dt, kin, ka, kin, kb, hc);
+    push(r.b, i, s0, ds, ta, dt, flag);
     return ds;
   }
-  const tm = 0.5 * (ta + tb);
-  const L = segmentIntegral(f, i, ta, tm, GL4);
-  const R = segmentIntegral(f, i, tm, tb, GL4);
-  const left = refine(f, i, ta, tm, L, relTol, invTol, s0, b, depth + 1);
-  return left + refine(f, i, tm, tb, R, relTol, invTol, s0 + left, b, depth + 1);
+  const km = kin.length;
+  kinematics(f, i, split, kin, km);
+  const left = refine(r, ta, split, A, ka, km, s0, depth + 1);
+  const right = refine(r, split, tb, B, km, kb, s0 + left, depth + 1);
+  kin.length = km;
+  return left + right;
+}
+
+// Gauss–Legendre 4-point nodes and weights on [−1, 1] (±x1, ±x2).
+const X1 = GL4.x[2];
+const X2 = GL4.x[3];
+const W1 = GL4.w[2];
+const W2 = GL4.w[3];
+
+/** ∫ₐᵇ |B′| over segment i by 4-point Gauss–Legendre (the table's workhorse). */
+function gl4(f: Flat, i: number, a: number, b: number): number {
+  const h = 0.5 * (b - a);
+  const m = 0.5 * (a + b);
+  const hod = f.hod;
+  const o = f.hoff[i];
+  const d = Math.max(f.deg[i] - 1, 0);
+  return (
+    h *
+    (W1 * (speedAt(hod, o, d, m - h * X1) + speedAt(hod, o, d, m + h * X1)) +
+      W2 * (speedAt(hod, o, d, m - h * X2) + speedAt(hod, o, d, m + h * X2)))
+  );
 }
 
 /**
@@ -209,20 +279,25 @@ export function arcLength<P extends Point>(
     for (let k = 0; k + 1 < breaks.length; k++) {
       const a = breaks[k];
       const e = breaks[k + 1];
-      const pieces = Math.max(1, Math.round(4 * (e - a)));
+      const pieces = Math.max(1, Math.round(INITIAL * (e - a)));
       for (let j = 0; j < pieces; j++) cuts.push(a + ((e - a) * j) / pieces);
     }
     cuts.push(1);
     const wholes: number[] = [];
     let rough = 0;
     for (let k = 0; k + 1 < cuts.length; k++) {
-      const w = segmentIntegral(f, i, cuts[k], cuts[k + 1], GL4);
+      const w = gl4(f, i, cuts[k], cuts[k + 1]);
       wholes.push(w);
       rough += w;
     }
-    const invTol = 0.25 * accuracy * rough;
+    const r: Refiner = { f, i, relTol: 0.5 * accuracy, invTol: 0.5 * accuracy * rough, b, kin: [] };
+    kinematics(f, i, cuts[0], r.kin, 0);
     for (let k = 0; k + 1 < cuts.length; k++) {
-      total += refine(f, i, cuts[k], cuts[k + 1], wholes[k], 0.5 * accuracy, invTol, total, b, 0);
+      // kin holds the start of this cut at 3k' … keep only the current start and end on the stack.
+      kinematics(f, i, cuts[k + 1], r.kin, 3);
+      total += refine(r, cuts[k], cuts[k + 1], wholes[k], 0, 3, total, 0);
+      for (let j = 0; j < 3; j++) r.kin[j] = r.kin[3 + j];
+      r.kin.length = 3;
     }
   }
   segS[f.count] = total;
@@ -285,9 +360,7 @@ function makeTable<P extends Point>(
     const dt = DT[i];
     const fl = flag[i];
     if (fl === 0) {
-      const k = 5 * i;
-      const tau =
-        u * (coef[k] + u * (coef[k + 1] + u * (coef[k + 2] + u * (coef[k + 3] + u * coef[k + 4]))));
+      const tau = horner(coef, K * i, u);
       return tau <= 0 ? t0 : tau >= 1 ? t0 + dt : t0 + dt * tau;
     }
     // s grows like (t − t_cusp)² next to a zero speed: start from that shape.
@@ -309,7 +382,7 @@ function makeTable<P extends Point>(
     const m = Math.max(deg[si] - 1, 0);
     const ho = hoff[si];
     for (let it = 0; it < 60; it++) {
-      const e = s0 + segmentIntegral(f, si, t0, t, GL4) - s;
+      const e = s0 + gl4(f, si, t0, t) - s;
       if (e <= newtonTol && e >= -newtonTol) return t;
       if (e > 0) hi = t;
       else lo = t;
@@ -374,7 +447,7 @@ function makeTable<P extends Point>(
         if (T0[mid] <= lt) lo = mid;
         else hi = mid - 1;
       }
-      return starts[lo] + segmentIntegral(f, si, T0[lo], Math.max(lt, T0[lo]), GL4);
+      return starts[lo] + gl4(f, si, T0[lo], Math.max(lt, T0[lo]));
     },
     pointAt(s: number, out?: Mutable<P>): P {
       locate(wrap(s, 'arcLength(…).pointAt'));

@@ -6,6 +6,7 @@ export {
 } from './arc-length';
 export { bezierCurvature, bezierDerivative, bezierNormal, bezierTangent } from './derivative';
 export { type Bounds, bezierBounds, bezierExtrema, type Extrema } from './extrema';
+export { type Frame, type Frames, type FramesOptions, frames, type MutableFrame } from './frames';
 export { bezierLength, DEFAULT_LENGTH_ACCURACY } from './length';
 export { bernstein, bezierPoint, lerp, lerpPoint } from './point';
 export { bezierElevate, bezierSplit, bezierSubsegment } from './split';

@@ -7,14 +7,23 @@ import type { Point } from './types';
 
 /** Checks one point and returns its dimension (3 when it has a numeric `z`). */
 export function pointDimension(fn: string, param: string, p: unknown): 2 | 3 {
+  return pointDim(fn, param, -1, p);
+}
+
+const finite = (v: unknown): boolean => typeof v === 'number' && v - v === 0;
+
+/** The name of element `index` of `param` (just `param` when index < 0); built only for errors. */
+const at = (param: string, index: number): string => (index < 0 ? param : `${param}[${index}]`);
+
+function pointDim(fn: string, param: string, index: number, p: unknown): 2 | 3 {
   if (typeof p !== 'object' || p === null) {
-    typeError(fn, param, 'a point {x, y} or {x, y, z}', p);
+    typeError(fn, at(param, index), 'a point {x, y} or {x, y, z}', p);
   }
   const q = p as { x?: unknown; y?: unknown; z?: unknown };
-  assertFinite(fn, `${param}.x`, q.x);
-  assertFinite(fn, `${param}.y`, q.y);
+  if (!finite(q.x)) assertFinite(fn, `${at(param, index)}.x`, q.x);
+  if (!finite(q.y)) assertFinite(fn, `${at(param, index)}.y`, q.y);
   if (q.z === undefined) return 2;
-  assertFinite(fn, `${param}.z`, q.z);
+  if (!finite(q.z)) assertFinite(fn, `${at(param, index)}.z`, q.z);
   return 3;
 }
 
@@ -28,9 +37,9 @@ export function curveDimension(fn: string, param: string, curve: unknown, min: n
   if (curve.length < min) {
     rangeError(fn, param, `an array of at least ${min} point${min === 1 ? '' : 's'}`, curve);
   }
-  const dim = pointDimension(fn, `${param}[0]`, curve[0]);
+  const dim = pointDim(fn, param, 0, curve[0]);
   for (let i = 1; i < curve.length; i++) {
-    if (pointDimension(fn, `${param}[${i}]`, curve[i]) !== dim) {
+    if (pointDim(fn, param, i, curve[i]) !== dim) {
       typeError(
         fn,
         `${param}[${i}]`,

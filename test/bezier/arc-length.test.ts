@@ -1,0 +1,213 @@
+import { describe, expect, it } from 'vitest';
+import { arcLength } from '../../src/bezier/arc-length';
+import type { Point, Point2 } from '../../src/bezier/types';
+import { collapsed, cusp, gentleS, hairpin, quarter, turn3d } from './curves';
+import { reference, toVecs } from './reference';
+
+const singles = { gentleS, hairpin, cusp, collapsed, quarter, turn3d } as const;
+
+function within(actual: number, expected: number, tol: number, what: string) {
+  const err = Math.abs(actual - expected);
+  expect(
+    err,
+    `${what}: actual ${actual}, expected ${expected}, |err| ${err} > tol ${tol}`,
+  ).toBeLessThanOrEqual(tol);
+}
+
+describe('arcLength on single cubics (default accuracy)', () => {
+  for (const [name, curve] of Object.entries(singles)) {
+    const ref = reference(toVecs(curve));
+    const table = arcLength<Point>(curve);
+
+    it(`${name}: length within 1e-8 relative of the reference`, () => {
+      within(table.length, ref.L, 1e-8 * ref.L, `${name} length`);
+    });
+
+    it(`${name}: along-path error |s(t(u)) − uL| ≤ 1e-7·L`, () => {
+      let worst = 0;
+      for (let k = 0; k <= 1000; k++) {
+        const u = k / 1000;
+        const t = table.tAt(u * table.length);
+        worst = Math.max(worst, Math.abs(ref.s(t) - u * ref.L));
+      }
+      within(worst, 0, 1e-7 * ref.L, `${name} worst along-path error`);
+    });
+
+    it(`${name}: speed wobble over 600 uniform steps ≤ 0.01 %`, () => {
+      const M = 600;
+      let prev = ref.s(table.tAt(0));
+      let worst = 0;
+      for (let k = 1; k <= M; k++) {
+        const s = ref.s(table.tAt((k / M) * table.length));
+        worst = Math.max(worst, Math.abs((s - prev) / (ref.L / M) - 1));
+        prev = s;
+      }
+      within(worst, 0, 1e-4, `${name} wobble`);
+    });
+
+    it(`${name}: exact end points and sAt/tAt round trip`, () => {
+      const a = table.pointAt(0);
+      const b = table.pointAt(table.length);
+      expect(a).toEqual(curve[0]);
+      expect(b).toEqual(curve[3]);
+      for (let k = 0; k <= 20; k++) {
+        const s = (k / 20) * table.length;
+        within(table.sAt(table.tAt(s)), s, 1e-7 * table.length, `${name} sAt(tAt(${s}))`);
+      }
+    });
+  }
+});
+
+describe('arcLength contracts', () => {
+  it('pointAt/tangentAt write into out and return it', () => {
+    const table = arcLength(turn3d);
+    const out = { x: 0, y: 0, z: 0 };
+    expect(table.pointAt(100, out)).toBe(out);
+    const t = table.tangentAt(100, out);
+    expect(t).toBe(out);
+    within(Math.hypot(out.x, out.y, out.z), 1, 1e-14, 'unit tangent');
+  });
+
+  it('pointAt agrees with a point at the reference inverse', () => {
+    const ref = reference(toVecs(gentleS));
+    const table = arcLength(gentleS);
+    for (const u of [0.1, 0.37, 0.5, 0.93]) {
+      const p = table.pointAt(u * table.length);
+      const t = ref.tAt(u * ref.L);
+      // |B(t) − B(t_ref)| ≤ along-path error (a unit-speed curve moves ≤ Δs).
+      const mt = 1 - t;
+      const x = mt ** 3 * 0 + 3 * mt * mt * t * 100 + 3 * mt * t * t * 300 + t ** 3 * 400;
+      const y = 3 * mt * mt * t * 200 + 3 * mt * t * t * -100 + t ** 3 * 100;
+      within(Math.hypot(p.x - x, p.y - y), 0, 1e-7 * ref.L, `point at u=${u}`);
+    }
+  });
+
+  it('clamps s on an open curve', () => {
+    const table = arcLength(gentleS);
+    expect(table.pointAt(-5)).toEqual(gentleS[0]);
+    expect(table.pointAt(table.length + 5)).toEqual(gentleS[3]);
+    expect(table.tAt(-1)).toBe(0);
+    expect(table.tAt(1e9)).toBe(1);
+  });
+
+  it('wraps s on a closed path', () => {
+    const a = { x: 0, y: 0 };
+    const b = { x: 100, y: 0 };
+    const c = { x: 100, y: 100 };
+    const path = {
+      segments: [
+        [a, { x: 50, y: -20 }, { x: 80, y: -10 }, b],
+        [b, { x: 140, y: 40 }, { x: 120, y: 80 }, c],
+        [c, { x: 60, y: 120 }, { x: -20, y: 60 }, a],
+      ] as const,
+      closed: true,
+      modes: ['free', 'free', 'free'] as const,
+    };
+    const table = arcLength(path);
+    expect(table.segments).toBe(3);
+    const L = table.length;
+    for (const s of [10, 123.4, 250]) {
+      const p = table.pointAt(s);
+      const q = table.pointAt(s + 2 * L);
+      const r = table.pointAt(s - L);
+      within(Math.hypot(p.x - q.x, p.y - q.y), 0, 1e-9 * L, `wrap +2L at ${s}`);
+      within(Math.hypot(p.x - r.x, p.y - r.y), 0, 1e-9 * L, `wrap −L at ${s}`);
+    }
+    // Segment joins are table boundaries: sAt at a knot is that segment's start.
+    within(table.tAt(table.sAt(1)), 1, 1e-12, 'knot 1');
+    within(table.tAt(table.sAt(2)), 2, 1e-12, 'knot 2');
+  });
+
+  it('a zero-length curve has length 0, its point everywhere and a defined tangent', () => {
+    const p = { x: 3, y: 4 };
+    const table = arcLength([p, p, p, p]);
+    expect(table.length).toBe(0);
+    expect(table.pointAt(0)).toEqual(p);
+    expect(table.pointAt(10)).toEqual(p);
+    const t = table.tangentAt(0);
+    expect(Number.isNaN(t.x) || Number.isNaN(t.y)).toBe(false);
+    expect(t).toEqual({ x: 1, y: 0 });
+  });
+
+  it('skips zero-length segments in a path', () => {
+    const a = { x: 0, y: 0 };
+    const b = { x: 10, y: 0 };
+    const path = {
+      segments: [
+        [a, a, a, a],
+        [a, { x: 3, y: 0 }, { x: 6, y: 0 }, b],
+      ] as const,
+      closed: false,
+      modes: ['free', 'free', 'free'] as const,
+    };
+    const table = arcLength(path);
+    within(table.length, 10, 1e-12, 'length');
+    const p = table.pointAt(5);
+    within(p.x, 5, 1e-9, 'x at 5');
+    expect(table.tangentAt(5)).toEqual({ x: 1, y: 0 });
+  });
+
+  it('is scale-invariant: scaling by 1e10 scales the length and keeps the parameters', () => {
+    const big = gentleS.map((p) => ({ x: p.x * 1e10, y: p.y * 1e10 }));
+    const small = gentleS.map((p) => ({ x: p.x * 1e-10, y: p.y * 1e-10 }));
+    const a = arcLength(gentleS);
+    const b = arcLength(big);
+    const c = arcLength(small);
+    within(b.length / 1e10, a.length, 1e-12 * a.length, 'scaled length');
+    within(c.length * 1e10, a.length, 1e-12 * a.length, 'shrunk length');
+    for (const u of [0.2, 0.5, 0.8]) {
+      within(b.tAt(u * b.length), a.tAt(u * a.length), 1e-10, `t at u=${u}`);
+      within(c.tAt(u * c.length), a.tAt(u * a.length), 1e-10, `t at u=${u} (small)`);
+    }
+  });
+
+  it('handles any degree (a quintic) against the reference', () => {
+    const q: Point2[] = [
+      { x: 0, y: 0 },
+      { x: 50, y: 120 },
+      { x: 120, y: -60 },
+      { x: 200, y: 150 },
+      { x: 260, y: -40 },
+      { x: 300, y: 30 },
+    ];
+    const ref = reference(toVecs(q));
+    const table = arcLength(q);
+    within(table.length, ref.L, 1e-8 * ref.L, 'quintic length');
+    let worst = 0;
+    for (let k = 0; k <= 400; k++) {
+      const u = k / 400;
+      worst = Math.max(worst, Math.abs(ref.s(table.tAt(u * table.length)) - u * ref.L));
+    }
+    within(worst, 0, 1e-7 * ref.L, 'quintic along-path error');
+  });
+
+  it('meets a tighter accuracy when asked', () => {
+    const ref = reference(toVecs(hairpin));
+    const table = arcLength(hairpin, { accuracy: 1e-11 });
+    let worst = 0;
+    for (let k = 0; k <= 500; k++) {
+      const u = k / 500;
+      worst = Math.max(worst, Math.abs(ref.s(table.tAt(u * table.length)) - u * ref.L));
+    }
+    within(worst, 0, 1e-11 * ref.L, 'along-path error at 1e-11');
+  });
+
+  it('rejects bad input with the function, parameter and value in the message', () => {
+    expect(() => arcLength(gentleS, { accuracy: 0 })).toThrow(
+      /arcLength: options\.accuracy must be a finite number greater than 0, got 0/,
+    );
+    expect(() => arcLength(gentleS, { accuracy: Number.NaN })).toThrow(RangeError);
+    expect(() => arcLength([])).toThrow(/arcLength: input must be an array of at least 1 point/);
+    expect(() =>
+      arcLength([
+        { x: 0, y: 0 },
+        { x: 1, y: 1, z: 1 },
+      ] as never),
+    ).toThrow(TypeError);
+    expect(() => arcLength([{ x: 0, y: Number.POSITIVE_INFINITY }])).toThrow(/input\[0\]\.y/);
+    expect(() => arcLength(42 as never)).toThrow(TypeError);
+    const table = arcLength(gentleS);
+    expect(() => table.pointAt(Number.NaN)).toThrow(/pointAt: s must be a finite number, got NaN/);
+    expect(() => table.sAt(2)).toThrow(/sAt: t must be a number in \[0, 1\], got 2/);
+  });
+});
