@@ -68,7 +68,10 @@ function notInEffect(out: ComputedTiming): ComputedTiming {
  * after phase before the easing runs, the current iteration is clamped at 0, and an infinite
  * current iteration counts as even (see docs/timing.md).
  *
- * When `out` is given every field of it is written and it is returned: no allocation.
+ * For Chromium's easing arithmetic too, pass a timing normalized with the same `compat`.
+ *
+ * When `out` is given every field of it is written and it is returned: no object is allocated
+ * (V8 may still box a non-integer double into a 16-byte HeapNumber; see bench/timing.md).
  * Throws RangeError when `localTime` or `options.playbackRate` is NaN or `options.compat` is
  * neither undefined nor "chromium". The timing is not re-validated: pass a `normalizeTiming`
  * result.
