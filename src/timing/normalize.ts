@@ -78,7 +78,7 @@ export function normalizeTiming(
   const endDelay = finiteTime('endDelay', input.endDelay);
   const fill = keyword('fill', input.fill, FILLS, 'auto');
 
-  const iterationStart = input.iterationStart ?? 0;
+  const iterationStart = input.iterationStart === undefined ? 0 : input.iterationStart;
   if (
     typeof iterationStart !== 'number' ||
     !Number.isFinite(iterationStart) ||
@@ -86,11 +86,11 @@ export function normalizeTiming(
   ) {
     typeError(FN, 'iterationStart', 'a finite number ≥ 0', iterationStart);
   }
-  const iterations = input.iterations ?? 1;
+  const iterations = input.iterations === undefined ? 1 : input.iterations;
   if (typeof iterations !== 'number' || Number.isNaN(iterations) || iterations < 0) {
     typeError(FN, 'iterations', 'a number ≥ 0 (Infinity allowed)', iterations);
   }
-  const rawDuration: unknown = input.duration ?? 'auto';
+  const rawDuration: unknown = input.duration === undefined ? 'auto' : input.duration;
   let duration: number;
   if (rawDuration === 'auto') {
     duration = 0;

@@ -146,6 +146,10 @@ describe('normalizeTiming: rejects what Chromium rejects, with a TypeError namin
     ],
     [{ easing: 5 }, 'easing must be a CSS easing function or an easing function, got 5'],
     [{ easing: null }, 'easing must be a CSS easing function or an easing function, got null'],
+    [{ iterations: null }, 'iterations must be a number ≥ 0 (Infinity allowed), got null'],
+    [{ iterationStart: null }, 'iterationStart must be a finite number ≥ 0, got null'],
+    [{ duration: null }, 'duration must be a number ≥ 0 (Infinity allowed) or "auto", got null'],
+    [{ delay: null }, 'delay must be a finite number of milliseconds, got null'],
   ];
   for (const [input, message] of cases) {
     it(`${JSON.stringify(input, (_k, v) => (typeof v === 'number' && !Number.isFinite(v) ? String(v) : v))}`, () => {
