@@ -9,6 +9,13 @@ export {
 } from './clock';
 export { animate, documentScheduler } from './document';
 export type { Effect } from './effect';
+export {
+  type FollowPathOptions,
+  followPath,
+  PathEffect,
+  type PathSample,
+  type PathTarget,
+} from './follow-path';
 export { lerp, lerpArray } from './interpolate';
 export {
   type EasingInput,
