@@ -1,7 +1,9 @@
 /**
  * Chromium, given each preset's exported `linear()` text, computes values within `accuracy` of
  * the JavaScript easing at 1000 random inputs: read back as `getComputedTiming().progress` of a
- * paused animation (duration 1000 ms, fill both) whose `currentTime` is set to x·1000.
+ * paused animation (fill both) whose `currentTime` is set to x·D. D = 2³⁰ s and dyadic x = k/2²⁰
+ * make x·D/1000 exact in Chromium's seconds, and shrink its 1 µs boundary snap to 1e−15 (see
+ * docs/fixtures.md), so Chromium evaluates exactly the input we do.
  */
 import fc from 'fast-check';
 import type { Browser, Page } from 'playwright-core';
@@ -11,10 +13,12 @@ import { toLinear } from '../../presets/to-linear';
 import { readLinear } from '../presets/close';
 import { describeBrowser, launchChromium, openBlankPage } from './chromium';
 
-/** 1000 inputs in [0, 1] on the microsecond grid (x = k/10⁶), so currentTime = x·1000 ms is exact. */
+/** 2³⁰ s in ms. */
+const D = 1073741824000;
+/** 1000 random dyadic inputs k/2²⁰ in [0, 1]. */
 const inputs = fc
-  .sample(fc.integer({ min: 0, max: 1_000_000 }), { numRuns: 1000, seed: 42 })
-  .map((k) => k / 1_000_000);
+  .sample(fc.integer({ min: 0, max: 2 ** 20 }), { numRuns: 1000, seed: 42 })
+  .map((k) => k / 2 ** 20);
 
 describeBrowser('presets: exported linear() in Chromium', () => {
   let browser: Browser;
@@ -35,24 +39,24 @@ describeBrowser('presets: exported linear() in Chromium', () => {
         expect(easing, name).toBeTypeOf('string');
         if (easing === undefined) return;
         const read = await page.evaluate(
-          ({ easing, xs }) => {
+          ({ easing, xs, duration }) => {
             const el = document.getElementById('target');
             if (!el) throw new Error('no #target');
             const a = el.animate([{ opacity: 0 }, { opacity: 1 }], {
               easing,
-              duration: 1000,
+              duration,
               fill: 'both',
             });
             a.pause();
             const out = xs.map((x) => {
-              a.currentTime = x * 1000;
+              a.currentTime = x * duration;
               return a.effect?.getComputedTiming().progress ?? null;
             });
             const serialized = a.effect?.getTiming().easing ?? null;
             a.cancel();
             return { out, serialized };
           },
-          { easing, xs: inputs },
+          { easing, xs: inputs, duration: D },
         );
         // Chromium accepted the text (an invalid easing throws in animate()).
         expect(read.serialized?.startsWith('linear(')).toBe(true);
