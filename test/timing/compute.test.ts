@@ -539,6 +539,8 @@ describe('computeTiming: laws', () => {
   });
 });
 
+// Every Chromium value below was also read from Chromium 156 itself (pause(); playbackRate = r;
+// currentTime = t; effect.getComputedTiming()) and agreed field for field.
 describe('computeTiming: chromium tolerances, each against the exact procedure', () => {
   it('a local time within 1 µs of the end of the active interval snaps onto it', () => {
     const input: EffectTiming = { duration: 1000, fill: 'forwards' };
@@ -635,6 +637,12 @@ describe('computeTiming: chromium tolerances, each against the exact procedure',
     // active duration: ((0.3 / 1000) × 3) × 1000 = 0.9 in Chromium, 0.3 × 3 = 0.8999999999999999 exactly
     expect(at({ duration: 0.3, iterations: 3 }, 0, 1, 'chromium').activeDuration).toBe(0.9);
     expect(at({ duration: 0.3, iterations: 3 }, 0).activeDuration).toBe(0.8999999999999999);
+    // and the progress: (0.123 / 1000) / (0.3 / 1000) against 0.123 / 0.3
+    expect(at({ duration: 0.3, iterations: 3 }, 0.123, 1, 'chromium').progress).toBe(
+      0.123 / 1000 / (0.3 / 1000),
+    );
+    expect(0.123 / 1000 / (0.3 / 1000)).toBe(0.4100000000000001);
+    expect(at({ duration: 0.3, iterations: 3 }, 0.123).progress).toBe(0.41000000000000003);
   });
 });
 
