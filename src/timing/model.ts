@@ -35,21 +35,21 @@ export const CHROMIUM_PROGRESS_EPSILON = 2 * Number.EPSILON;
 export const CHROMIUM_TIME_TOLERANCE_SECONDS = 0.000001;
 
 /** The specification's procedure: exact comparisons, no snapping. */
-export const SPEC_RULES: ModelRules = Object.freeze({
+export const SPEC_RULES: ModelRules = /*#__PURE__*/ Object.freeze({
   timeTolerance: 0,
   progressEpsilon: 0,
   chromium: false,
 });
 
 /** Chromium's rules with times in milliseconds (1 µs = 0.001 ms). */
-export const CHROMIUM_RULES: ModelRules = Object.freeze({
+export const CHROMIUM_RULES: ModelRules = /*#__PURE__*/ Object.freeze({
   timeTolerance: 0.001,
   progressEpsilon: CHROMIUM_PROGRESS_EPSILON,
   chromium: true,
 });
 
 /** Chromium's rules with times in seconds, as Blink stores them (used by `computeTiming`). */
-export const CHROMIUM_RULES_SECONDS: ModelRules = Object.freeze({
+export const CHROMIUM_RULES_SECONDS: ModelRules = /*#__PURE__*/ Object.freeze({
   timeTolerance: CHROMIUM_TIME_TOLERANCE_SECONDS,
   progressEpsilon: CHROMIUM_PROGRESS_EPSILON,
   chromium: true,
