@@ -5,6 +5,7 @@ export type { LinearStop } from './linear';
 export { piecewiseLinear } from './linear';
 export { parseEasing, tryParseEasing } from './parse';
 export { serializeEasing } from './serialize';
+export { withDerivative } from './registry';
 export { steps } from './steps';
 export type {
   BeforeFlagEasingFunction,
