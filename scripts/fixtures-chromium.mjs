@@ -22,6 +22,7 @@ import {
   parseStrings,
   randomCubic,
   randomEdgeCubic,
+  randomExtremeCubic,
   randomLinear,
   randomTimingCase,
   smoothInputs,
@@ -102,6 +103,11 @@ for (let i = 0; i < n(500); i++) {
   add('progress', c, smoothInputs(rng, 10, 3));
   if (i < n(150)) add('custom', c, outsideInputs(rng, 6), [8]);
 }
+for (let i = 0; i < n(300); i++) {
+  const c = randomExtremeCubic(rng);
+  add('progress', c, smoothInputs(rng, 8, 3));
+  if (i < n(60)) add('custom', c, outsideInputs(rng, 4), [8]);
+}
 for (let i = 0; i < n(500); i++) {
   const l = randomLinear(rng);
   const xs = linearInputs(rng, l);
@@ -122,7 +128,7 @@ const wptStrings = [
   ...wpt.invalid,
   ...wpt.invalid_detail.map((v) => v.input),
 ];
-const parseTexts = [...new Set([...parseStrings(rng, n(300)), ...wptStrings])];
+const parseTexts = [...new Set([...parseStrings(rng, n(1500)), ...wptStrings])];
 
 // --- timing ---------------------------------------------------------------------------------
 const timingCases = [];
@@ -173,6 +179,12 @@ for (let i = 0; i < jobs.length; i += BATCH) {
           checks.mismatchExamples.push([job.method, job.inputs[m], x]);
       }
       if (seen.has(x)) return;
+      // A registered <number> holds finite values only: an infinite easing output reads back
+      // as ±DBL_MAX, indistinguishable from a true DBL_MAX, so such inputs are left out.
+      if (job.method === 'custom' && Math.abs(r.outputs[m]) === Number.MAX_VALUE) {
+        checks.clampedToMax++;
+        return;
+      }
       seen.add(x);
       inputs.push(x);
       outputs.push(r.outputs[m]);
@@ -338,6 +350,7 @@ const method =
   "easing sees lo + span * p exactly; read el.computedStyleMap().get('--v').value, the input read the same way from " +
   `an identity animation of '--w'. That route keeps full double precision: it equalled the progress route on ` +
   `${checks.customVsProgress - checks.customVsProgressDiff.length} of ${checks.customVsProgress} in-range inputs. ` +
+  `An infinite output reads back as +-DBL_MAX there; those inputs (${checks.clampedToMax}) are left out. ` +
   '-0 is written as 0. parse: effect.getTiming().easing after el.animate(keyframes, {duration: 1000, easing: text}), ' +
   'null when el.animate throws.';
 

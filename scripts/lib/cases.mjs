@@ -70,6 +70,81 @@ export function randomEdgeCubic(rng) {
   return cubicText(x1, y(), x2, y());
 }
 
+/**
+ * A random cubic-bezier with extreme but valid control values: x within 1e-12 of 0 or 1 or
+ * subnormal, |y| up to 1e12 or tiny, and nearly coincident control points.
+ */
+export function randomExtremeCubic(rng) {
+  const x = () =>
+    rng.pick([
+      () => rng.next() * 1e-9,
+      () => 1 - rng.next() * 1e-9,
+      () => rng.pick([5e-324, 1e-300, 1e-15, 1 - 2 ** -52, 2 ** -30]),
+      () => rng.next(),
+    ])();
+  const y = () =>
+    rng.pick([
+      () => (rng.next() - 0.5) * 10 ** rng.int(1, 12),
+      () => (rng.next() - 0.5) * 10 ** -rng.int(1, 300),
+      () => rng.pick([0, 1, -1, 2, 1 + 1e-12, -1e-12]),
+      () => rng.range(-2, 3),
+    ])();
+  if (rng.chance(0.2)) {
+    const a = x();
+    const b = y();
+    return cubicText(a, b, Math.min(1, a + rng.next() * 1e-6), b);
+  }
+  return cubicText(x(), y(), x(), y());
+}
+
+/** A random CSS math expression that resolves to a number (or, sometimes, not: units, bad args). */
+export function randomCalc(rng, depth = 0) {
+  const literal = () =>
+    rng.pick([
+      () => num(Number(rng.range(-2, 3).toFixed(rng.int(0, 3)))),
+      () => `.${rng.int(0, 99)}`,
+      () => `${rng.int(1, 9)}e-${rng.int(1, 2)}`,
+      () => `+${rng.int(0, 3)}`,
+      () => rng.pick(['pi', 'e', 'infinity', '-infinity', 'NaN', '1px', '50%', '0']),
+    ])();
+  if (depth > 2 || rng.chance(0.35)) return depth === 0 ? `calc(${literal()})` : literal();
+  const a = () => randomCalc(rng, depth + 1);
+  const op = rng.pick([' + ', ' - ', ' * ', ' / ', '+', ' *', '/ ']);
+  const forms = [
+    () => `calc(${a()}${op}${a()})`,
+    () => `calc((${a()}${op}${a()}) * ${a()})`,
+    () => `min(${a()}, ${a()})`,
+    () => `max(${a()}, ${a()}, ${a()})`,
+    () => `clamp(${a()}, ${a()}, ${a()})`,
+    () => `round(${rng.pick(['', 'up, ', 'down, ', 'nearest, ', 'to-zero, '])}${a()}, ${a()})`,
+    () => `abs(${a()})`,
+    () => `sign(${a()})`,
+    () => `mod(${a()}, ${a()})`,
+    () => `rem(${a()}, ${a()})`,
+    () => `calc(${a()})`,
+  ];
+  return rng.pick(forms)();
+}
+
+/** A random easing string with math functions in its numbers (valid or not; Chromium decides). */
+export function randomCalcEasing(rng) {
+  const c = () => (rng.chance(0.6) ? randomCalc(rng) : num(Number(rng.range(0, 1).toFixed(2))));
+  const kind = rng.int(0, 2);
+  if (kind === 0) return `cubic-bezier(${c()}, ${c()}, ${c()}, ${c()})`;
+  if (kind === 1) {
+    const pos = rng.pick(['', ', start', ', end', ', jump-none', ', jump-both', ', jump-start']);
+    return `steps(${randomCalc(rng)}${pos})`;
+  }
+  const stops = [];
+  for (let i = rng.int(2, 4); i > 0; i--) {
+    const pct = rng.chance(0.5)
+      ? ` calc(${rng.int(0, 100)}% ${rng.pick(['+', '-', '*', '/'])} ${rng.pick(['10%', '2', '0.5', '1px'])})`
+      : '';
+    stops.push(`${c()}${pct}`);
+  }
+  return `linear(${stops.join(', ')})`;
+}
+
 /** Degenerate curves named by the issue (quadratic or linear x polynomial, zero-slope inflection, ...). */
 export const DEGENERATE_CUBICS = [
   'cubic-bezier(0, 0, 1, 1)',
@@ -535,7 +610,7 @@ export function parseStrings(rng, randomCount) {
   ];
   for (let i = 0; i < randomCount; i++) {
     const r = rng.int(0, 5);
-    if (r === 0) out.push(randomCubic(rng));
+    if (r === 0) out.push(rng.chance(0.5) ? randomCubic(rng) : randomCalcEasing(rng));
     else if (r === 1) out.push(randomLinear(rng));
     else if (r === 2) out.push(stepsText(rng.pick(STEP_COUNTS), rng.pick(STEP_POSITIONS)));
     else {
@@ -581,12 +656,12 @@ const TIMING_EASINGS = [
 export function randomTimingCase(rng) {
   const g = GRID_UNITS;
   const r = rng.next();
-  const delayU = r < 0.3 ? 0 : r < 0.7 ? rng.int(1, 1024) * g : -rng.int(1, 1024) * g;
+  let delayU = r < 0.3 ? 0 : r < 0.7 ? rng.int(1, 1024) * g : -rng.int(1, 1024) * g;
   const r2 = rng.next();
   const endDelayU = r2 < 0.4 ? 0 : r2 < 0.7 ? rng.int(1, 1024) * g : -rng.int(1, 2048) * g;
   const r3 = rng.next();
-  const durationU = r3 < 0.1 ? 'auto' : r3 < 0.2 ? 0 : r3 < 0.25 ? Infinity : rng.int(1, 1024) * g;
-  const iterations = rng.pick([
+  let durationU = r3 < 0.1 ? 'auto' : r3 < 0.2 ? 0 : r3 < 0.25 ? Infinity : rng.int(1, 1024) * g;
+  let iterations = rng.pick([
     1,
     1,
     1,
@@ -602,9 +677,20 @@ export function randomTimingCase(rng) {
     Infinity,
     Infinity,
   ]);
-  const iterationStart = rng.chance(0.5)
+  let iterationStart = rng.chance(0.5)
     ? 0
     : rng.pick([0.5, 0.25, 1, 1.5, 2.75, rng.int(1, 31) / 8]);
+  // One case in eight is extreme: an iteration duration of 1 or 2 units (0.95 µs, inside
+  // Chromium's 1 µs "treat as zero" rule, or 1.9 µs, outside it), a very long delay or
+  // duration, a million iterations, or a large iterationStart.
+  if (rng.chance(0.125)) {
+    const which = rng.int(0, 4);
+    if (which === 0) durationU = rng.pick([1, 2]);
+    else if (which === 1) delayU = (rng.chance(0.5) ? 1 : -1) * rng.int(1, 2 ** 20) * g * 64;
+    else if (which === 2) durationU = rng.int(1, 2 ** 20) * g * 64;
+    else if (which === 3) iterations = rng.pick([1e6, 999999.5, 2 ** 20]);
+    else iterationStart = rng.pick([1000.5, 2 ** 20 + 0.25, 12345.875]);
+  }
   const direction = rng.pick(['normal', 'reverse', 'alternate', 'alternate-reverse']);
   const fill = rng.pick(['none', 'forwards', 'backwards', 'both', 'auto']);
   const easing = rng.chance(0.4) ? 'linear' : rng.pick(TIMING_EASINGS);
