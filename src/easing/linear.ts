@@ -95,18 +95,24 @@ function segment(inputs: Float64Array, scale: number, x: number): number {
   return Math.max(a, 0);
 }
 
-/** Builds the easing, its derivative and the registration from filled-in points. */
+/**
+ * Builds the easing, its derivative and the registration from filled-in points. Both modes pick
+ * the segment as Chromium does, on the percent inputs (`100·x < input`), so every jump of a
+ * `linear()` (two points at one input) falls exactly where Chrome puts it; they differ only in
+ * the interpolation inside the segment.
+ */
 function build(
   progress: readonly LinearPoint[],
   percent: readonly LinearPoint[],
   compat: 'chromium' | undefined,
 ): EasingFunction {
   const out = Float64Array.from(progress, (p) => p.output);
+  const pin = Float64Array.from(percent, (p) => p.input);
+  const fin = Float64Array.from(progress, (p) => p.input);
   let easing: EasingFunction;
   let slope: EasingFunction;
   if (compat === 'chromium') {
-    // Chromium: inputs kept in percent, compared as 100·x < input, divided by 100 per call.
-    const pin = Float64Array.from(percent, (p) => p.input);
+    // Chromium: inputs kept in percent, divided by 100 per call.
     easing = (x) => {
       const a = segment(pin, 100, x);
       const ia = pin[a] as number;
@@ -123,21 +129,24 @@ function build(
       return ia === ib ? 0 : ((out[a + 1] as number) - (out[a] as number)) / ((ib - ia) / 100);
     };
   } else {
-    const pin = Float64Array.from(progress, (p) => p.input);
     easing = (x) => {
-      const a = segment(pin, 1, x);
-      const ia = pin[a] as number;
-      const ib = pin[a + 1] as number;
+      const a = segment(pin, 100, x);
+      const ia = fin[a] as number;
+      const ib = fin[a + 1] as number;
       const ob = out[a + 1] as number;
-      if (ia === ib) return ob;
+      if (pin[a] === pin[a + 1] || ia === ib) return ob;
       const t = (x - ia) / (ib - ia);
-      return (out[a] as number) * (1 - t) + ob * t;
+      const d = ob - (out[a] as number);
+      // From the nearer end: exact at both points, exact on flat segments and extensions.
+      return t <= 0.5 ? (out[a] as number) + t * d : ob - (1 - t) * d;
     };
     slope = (x) => {
-      const a = segment(pin, 1, x);
-      const ia = pin[a] as number;
-      const ib = pin[a + 1] as number;
-      return ia === ib ? 0 : ((out[a + 1] as number) - (out[a] as number)) / (ib - ia);
+      const a = segment(pin, 100, x);
+      const ia = fin[a] as number;
+      const ib = fin[a + 1] as number;
+      return pin[a] === pin[a + 1] || ia === ib
+        ? 0
+        : ((out[a + 1] as number) - (out[a] as number)) / (ib - ia);
     };
   }
   percentPoints.set(easing, percent);
@@ -165,12 +174,15 @@ function checkCompat(options: CompatOptions | undefined): 'chromium' | undefined
  * is interpolated linearly; where two points share an input the later output wins; before the
  * first point and after the last the line through the outer two points is extended.
  *
- * Default arithmetic: positions in progress units, y = yA·(1 − t) + yB·t with
- * t = (x − xA)/(xB − xA), so every stop is hit exactly (y = output at x = input) and the ends are
- * exact. `options.compat = 'chromium'` uses Chromium's `gfx::LinearTimingFunction` arithmetic
- * instead: inputs stored in percent (input·100), segment chosen by `100·x < input`, and
+ * Both modes choose the segment as Chromium's `gfx::LinearTimingFunction` does, on the inputs in
+ * percent (input·100) with `100·x < input`, so a jump (two points at one input) happens at
+ * exactly the x where Chrome's happens. Default interpolation: in progress units,
+ * t = (x − xA)/(xB − xA), so every stop is hit exactly (y = output at
+ * x = input) and the ends are exact; it is written from the nearer point,
+ * yA + t·(yB − yA) for t ≤ 1/2 and yB − (1 − t)·(yB − yA) beyond, so a flat tail stays exactly
+ * flat. `options.compat = 'chromium'` interpolates as Chromium does,
  * yA + ((x − inA/100)/((inB − inA)/100))·(yB − yA): bit-identical to what Chrome computes for the
- * serialized `linear()` text. The two differ by a few units in the last place at most.
+ * serialized `linear()` text. Inside a segment the two differ by a few units in the last place.
  *
  * The derivative (registered) is the slope of the segment used, 0 where two points share an input.
  *
