@@ -12,6 +12,15 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { computeTiming } from '../../src/timing/compute';
+import {
+  calculateCurrentIteration,
+  calculateDirectedProgress,
+  calculateOverallProgress,
+  calculateSimpleIterationProgress,
+  calculateTransformedProgress,
+  isCurrentDirectionForwards,
+  type ModelRules,
+} from '../../src/timing/model';
 import { normalizeTiming } from '../../src/timing/normalize';
 import type { ComputedTiming, EffectTiming, NormalizedTiming } from '../../src/timing/types';
 
@@ -58,14 +67,63 @@ function normalized(c: Case): NormalizedTiming {
 /** Chromium's 1 µs TimeTolerance in ms. */
 const TOLERANCE_MS = 0.001;
 
+/** The spec's rules plus Chromium's time tolerance alone. */
+const TIME_TOLERANCE_ONLY: ModelRules = {
+  timeTolerance: TOLERANCE_MS,
+  progressEpsilon: 0,
+  chromium: false,
+};
+
+/** Steps 4–8 from a spec-mode result's phase and active time, under TIME_TOLERANCE_ONLY. */
+function withTimeToleranceOnly(
+  timing: NormalizedTiming,
+  r: ComputedTiming,
+): [number | null, number | null] {
+  if (r.phase === 'idle' || r.activeTime === null || r.activeTime === undefined)
+    return [null, null];
+  const rules = TIME_TOLERANCE_ONLY;
+  const { iterations, iterationStart } = timing;
+  const op = calculateOverallProgress(
+    r.phase,
+    r.activeTime,
+    timing.duration,
+    iterations,
+    iterationStart,
+    rules,
+  );
+  const sip = calculateSimpleIterationProgress(
+    op,
+    r.phase,
+    r.activeTime,
+    timing.activeDuration,
+    iterations,
+    iterationStart,
+    rules,
+  );
+  const ci = calculateCurrentIteration(r.phase, iterations, op, sip, rules);
+  const forwards = isCurrentDirectionForwards(ci, timing.direction, rules);
+  const dp = calculateDirectedProgress(sip, forwards);
+  return [calculateTransformedProgress(r.phase, dp, forwards, timing.easing, rules), ci];
+}
+
 /** The documented reasons why the exact procedure may differ from Chromium at one sample. */
-type Reason = 'boundary-snap' | 'infinite-iteration-alternate-reverse';
+type Reason =
+  | 'boundary-snap'
+  | 'sub-microsecond-iteration'
+  | 'infinite-iteration-alternate-reverse';
+
+function boundaries(timing: NormalizedTiming): [number, number] {
+  return [
+    Math.max(Math.min(timing.delay, timing.endTime), 0),
+    Math.max(Math.min(timing.delay + timing.activeDuration, timing.endTime), 0),
+  ];
+}
 
 function reasonFor(timing: NormalizedTiming, time: number, rate: number): Reason | undefined {
-  const ba = Math.max(Math.min(timing.delay, timing.endTime), 0);
-  const aa = Math.max(Math.min(timing.delay + timing.activeDuration, timing.endTime), 0);
+  const [ba, aa] = boundaries(timing);
   const near = (b: number) => time !== b && Math.abs(time - b) <= TOLERANCE_MS;
   if (near(ba) || near(aa)) return 'boundary-snap';
+  if (timing.duration > 0 && timing.duration <= TOLERANCE_MS) return 'sub-microsecond-iteration';
   const afterPhase = time > aa || (rate >= 0 && time === aa);
   if (
     timing.direction === 'alternate-reverse' &&
@@ -111,6 +169,7 @@ describe(`Chromium ${fixture.chromium} getComputedTiming() fixtures`, () => {
     const unexplained: string[] = [];
     const seen: Record<Reason, number> = {
       'boundary-snap': 0,
+      'sub-microsecond-iteration': 0,
       'infinite-iteration-alternate-reverse': 0,
     };
     for (const c of fixture.cases) {
@@ -134,10 +193,20 @@ describe(`Chromium ${fixture.chromium} getComputedTiming() fixtures`, () => {
         if (reason === 'boundary-snap') {
           // Chromium reports the boundary itself as the local time; the exact procedure keeps
           // the given time, and only the fields that follow from the phase may differ.
-          const boundary = s.localTime;
-          expect(boundary === null || Math.abs(boundary - s.time) <= TOLERANCE_MS).toBe(true);
+          // (it may snap twice: onto the start, then onto an end less than 1 µs after it).
+          const [ba, aa] = boundaries(timing);
+          expect([ba, aa], `t=${s.time}`).toContain(s.localTime);
           expect(r.localTime).toBe(s.time);
           expect([r.activeDuration, r.endTime]).toEqual([s.activeDuration, s.endTime]);
+        } else if (reason === 'sub-microsecond-iteration') {
+          // The exact procedure with only Chromium's time tolerance added (an iteration of at
+          // most 1 µs has zero length) gives Chromium's progress and current iteration.
+          expect(
+            bad.every((f) => f === 'progress' || f === 'currentIteration'),
+            bad.join(),
+          ).toBe(true);
+          const [progress, iteration] = withTimeToleranceOnly(timing, r);
+          expect([progress, iteration], `t=${s.time}`).toEqual([s.progress, s.currentIteration]);
         } else {
           // Chromium counts ∞ as even, so alternate-reverse plays the last iteration reversed.
           expect([r.currentIteration, s.currentIteration]).toEqual([
@@ -155,8 +224,9 @@ describe(`Chromium ${fixture.chromium} getComputedTiming() fixtures`, () => {
       }
     }
     expect(unexplained).toEqual([]);
-    // both documented differences actually occur in the recorded set
+    // every documented difference actually occurs in the recorded set
     expect(seen['boundary-snap']).toBeGreaterThan(0);
+    expect(seen['sub-microsecond-iteration']).toBeGreaterThan(0);
     expect(seen['infinite-iteration-alternate-reverse']).toBeGreaterThan(0);
   });
 });
