@@ -455,6 +455,28 @@ describe('computeTiming: laws', () => {
     );
   });
 
+  it('the sign of the playback rate matters only exactly on a boundary', () => {
+    fc.assert(
+      fc.property(
+        arbTiming,
+        arbTime,
+        fc.constantFrom<Compat>(undefined, 'chromium'),
+        (input, time, compat) => {
+          const timing = normalizeTiming(input, { compat });
+          const [ba, aa] = boundaries(timing);
+          // chromium: a boundary is everything within 1 µs of it
+          const margin = compat === 'chromium' ? 0.001 : 0;
+          if (Math.abs(time - ba) <= margin || Math.abs(time - aa) <= margin) return true;
+          const forwards = computeTiming(timing, time, { playbackRate: 1, compat });
+          const backwards = computeTiming(timing, time, { playbackRate: -1, compat });
+          expect(backwards).toEqual(forwards);
+          return true;
+        },
+      ),
+      { numRuns: 2000 },
+    );
+  });
+
   it('phases never go backwards as the local time increases', () => {
     const order = { before: 0, active: 1, after: 2, idle: -1 };
     fc.assert(
