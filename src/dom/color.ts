@@ -122,10 +122,14 @@ function channels(text: string, tokens: Token[], end: number): { args: Token[]; 
   return { args, legacy };
 }
 
+/**
+ * Alpha as Chromium stores it: a number is quantized to steps of 1/255 (round half up), a
+ * percentage is kept as a real number; both clamped to [0, 1].
+ */
 function alphaOf(token: Token | undefined, text: string): number {
   if (!token) return 1;
-  if (token.kind === 'number') return token.value;
-  if (token.kind === 'percent') return token.value / 100;
+  if (token.kind === 'number') return quantizeAlpha(token.value);
+  if (token.kind === 'percent') return clamp(token.value / 100, 0, 1);
   if (token.kind === 'none') return 0;
   return fail(text, token.position, 'an alpha number or percentage');
 }
@@ -156,7 +160,7 @@ function parseFunction(text: string, name: string, open: number): RgbaColor {
   if (text[end] !== ')') fail(text, text.length, '")"');
   const tokens = tokenize(text, open + 1, end);
   const { args, legacy } = channels(text, tokens, end);
-  const alpha = quantizeAlpha(alphaOf(args[3], text));
+  const alpha = alphaOf(args[3], text);
   const [c0, c1, c2] = args as [Token, Token, Token];
   if (name === 'rgb' || name === 'rgba') {
     if (legacy && !(c0.kind === c1.kind && c1.kind === c2.kind)) {
@@ -203,7 +207,8 @@ function parseHex(text: string): RgbaColor {
 /**
  * Parses a CSS color into sRGB channels, as Chromium stores it: hex, `rgb()`, `rgba()` and named
  * colors have integer channels (rounded half up, clamped to [0, 255]); `hsl()`/`hsla()` keep
- * real channels; alpha is clamped to [0, 1] and quantized to steps of 1/255.
+ * real channels; alpha is clamped to [0, 1], and an alpha given as a number is quantized to
+ * steps of 1/255 while a percentage alpha stays a real number.
  *
  * Accepts `#rgb`, `#rgba`, `#rrggbb`, `#rrggbbaa`, `rgb(r, g, b)`, `rgba(r, g, b, a)`,
  * `rgb(r g b / a)`, `hsl(h, s%, l%)`, `hsla(…)`, `hsl(h s l / a)` (hue as a number or with
@@ -254,15 +259,33 @@ function formatAlpha(alpha: number): string {
 }
 
 /**
- * Formats a color as getComputedStyle prints it: `rgb(r, g, b)` when opaque after quantizing,
- * else `rgba(r, g, b, a)`; channels clamped to [0, 255] and rounded half up.
+ * Formats a color as Chromium's getComputedStyle prints it: `rgb(r, g, b)` when alpha is 1 (as
+ * a float32), else `rgba(r, g, b, a)` with alpha quantized to 8 bits (2 or 3 decimals);
+ * channels clamped to [0, 255] and rounded half up.
  */
 export function formatColor(color: RgbaColor): string {
   const r = round(clamp(color.r, 0, 255));
   const g = round(clamp(color.g, 0, 255));
   const b = round(clamp(color.b, 0, 255));
-  if (round(clamp(color.alpha, 0, 1) * 255) === 255) return `rgb(${r}, ${g}, ${b})`;
+  // Chromium keeps alpha as a float: rgb() only when it is exactly 1 there, so an interpolated
+  // 0.9995 prints as rgba(…, 1).
+  if (Math.fround(clamp(color.alpha, 0, 1)) === 1) return `rgb(${r}, ${g}, ${b})`;
   return `rgba(${r}, ${g}, ${b}, ${formatAlpha(color.alpha)})`;
+}
+
+/**
+ * The CSS text casteljau writes for a color: lossless for Chromium, so reading it back gives
+ * what the browser's own interpolation would print. Channels are rounded half up and clamped
+ * (Chromium rounds `rgb()` channels when it parses them); alpha, when not 1, is written as a
+ * percentage (`rgb(r g b / a%)`), the one form whose alpha Chromium does not quantize.
+ */
+export function colorToCss(color: RgbaColor): string {
+  const r = round(clamp(color.r, 0, 255));
+  const g = round(clamp(color.g, 0, 255));
+  const b = round(clamp(color.b, 0, 255));
+  const alpha = clamp(color.alpha, 0, 1);
+  if (Math.fround(alpha) === 1) return `rgb(${r}, ${g}, ${b})`;
+  return `rgb(${r} ${g} ${b} / ${alpha * 100}%)`;
 }
 
 /** sRGB transfer function: encoded [0, 1] → linear light. */
@@ -390,9 +413,9 @@ export function mixColor(
 }
 
 /**
- * A compiled color interpolator: progress → the CSS text getComputedStyle would print for the
- * interpolated color (so writing it and reading it back agree exactly with a browser
- * animation of the same two colors). Validates once; the returned closure does not.
+ * A compiled color interpolator: progress → the CSS text of the interpolated color
+ * (`colorToCss`), so writing it and reading it back agree exactly with a browser animation of
+ * the same two colors. Validates once; the returned closure does not.
  *
  * @throws SyntaxError when either color does not parse.
  */
@@ -408,5 +431,5 @@ export function colorInterpolator(
       `colorInterpolator: space must be "srgb" or "oklab", got ${JSON.stringify(space)}`,
     );
   }
-  return (p) => formatColor(mixColor(a, b, p, space));
+  return (p) => colorToCss(mixColor(a, b, p, space));
 }

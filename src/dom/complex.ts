@@ -3,7 +3,7 @@
  * properties…) interpolated piecewise: the text between them must match, every number is mixed
  * linearly, every color as `mixColor` does. Pure: no DOM global is touched.
  */
-import { type ColorSpace, formatColor, mixColor, parseColor, type RgbaColor } from './color';
+import { type ColorSpace, colorToCss, mixColor, parseColor, type RgbaColor } from './color';
 import { namedColor } from './named-colors';
 
 /**
@@ -129,7 +129,7 @@ export function complexInterpolator(
       out +=
         typeof va === 'number'
           ? String(va * (1 - p) + (vb as number) * p)
-          : formatColor(mixColor(va, vb as RgbaColor, p, space));
+          : colorToCss(mixColor(va, vb as RgbaColor, p, space));
       out += literals[k + 1] as string;
     }
     return out;

@@ -3,6 +3,7 @@ export { animate, DomEffect, documentTimelineClock } from './animate';
 export type { ColorSpace, RgbaColor } from './color';
 export {
   colorInterpolator,
+  colorToCss,
   formatColor,
   hslToRgb,
   mixColor,

@@ -1,6 +1,10 @@
 import { describe, expect, it } from 'vitest';
 import { type AnimatableElement, animate, documentTimelineClock } from '../../src/dom/animate';
-import { colorInterpolator } from '../../src/dom/color';
+import { colorInterpolator, formatColor, parseColor } from '../../src/dom/color';
+
+/** How Chromium prints a value casteljau wrote: every color as getComputedStyle shows it. */
+const printed = (text: string | undefined): string =>
+  (text ?? '').replace(/rgba?\([^)]*\)/g, (c) => formatColor(parseColor(c)));
 import { manualClock } from '../../src/tween/clock';
 import { Scheduler } from '../../src/tween/scheduler';
 
@@ -72,7 +76,7 @@ describe('animate (DOM) on a manual clock', () => {
     expect(values.get('opacity')).toBe('0.75');
     // Premultiplied: α = 0.75 + 0.25·128/255 = 0.87549; r = 255·0.75/α = 218.45;
     // b = 255·(128/255)·0.25/α = 36.55; α prints as 0.875 (a8 = 223).
-    expect(values.get('background-color')).toBe('rgba(218, 0, 37, 0.875)');
+    expect(printed(values.get('background-color'))).toBe('rgba(218, 0, 37, 0.875)');
     clock.set(2000);
     // fill "auto" = none: after the end every property gets its inline value back (none here).
     expect(values.has('transform')).toBe(false);
@@ -191,7 +195,7 @@ describe('animate (DOM) on a manual clock', () => {
     clock.set(250);
     expect(values.get('left')).toBe('calc(7.5px + 12.5%)');
     expect(values.get('top')).toBe('50px');
-    expect(values.get('box-shadow')).toBe('2.5px 1.25px 12.5px rgba(102, 0, 0, 0.627)');
+    expect(printed(values.get('box-shadow'))).toBe('2.5px 1.25px 12.5px rgba(102, 0, 0, 0.627)');
     expect(values.get('--accent')).toBe('0.25');
     expect(values.get('color')).toBe(colorInterpolator('red', 'blue', 'oklab')(0.25));
     expect(values.get('color')).not.toBe(colorInterpolator('red', 'blue')(0.25));

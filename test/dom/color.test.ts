@@ -2,6 +2,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
   colorInterpolator,
+  colorToCss,
   formatColor,
   hslToRgb,
   mixColor,
@@ -36,6 +37,10 @@ describe('parseColor', () => {
     expect(text('rgb(50%, 10%, 0.2%)')).toBe('rgb(128, 26, 1)');
     expect(text('rgb(12.5,13.5,14.5)')).toBe('rgb(13, 14, 15)');
     expect(text('RGB(1 2 3 / 50%)')).toBe('rgba(1, 2, 3, 0.5)');
+    // A percentage alpha is not quantized (Chromium 156): rgb(255 0 0 / 99.95%) keeps rgba().
+    expect(text('rgb(255 0 0 / 99.95%)')).toBe('rgba(255, 0, 0, 1)');
+    expect(text('rgba(255,0,0,0.998)')).toBe('rgba(255, 0, 0, 0.996)');
+    expect(text('rgba(255,0,0,0.9981)')).toBe('rgb(255, 0, 0)');
     expect(text('rgb(none 2 3)')).toBe('rgb(0, 2, 3)');
   });
 
@@ -55,6 +60,7 @@ describe('parseColor', () => {
       expect(Math.abs(c.g - 191.25), hue).toBeLessThan(1e-9);
     }
     expect(parseColor('hsla(0, 100%, 50%, 0.5)')).toEqual({ r: 255, g: 0, b: 0, alpha: 128 / 255 });
+    expect(parseColor('hsl(0 100% 50% / 37.5%)').alpha).toBe(0.375);
     expect(parseColor('hsl(-120 100% 50%)')).toEqual(parseColor('hsl(240 100% 50%)'));
   });
 
@@ -103,6 +109,8 @@ describe('mixColor (sRGB, premultiplied, as CSS transitions)', () => {
     const a = 'rgba(255,0,0,0.5)';
     const b = 'rgba(0,0,255,1)';
     expect(mix(a, b, 0.001)).toBe('rgba(254, 0, 1, 0.5)');
+    // An interpolated alpha just below 1 keeps the rgba() form with a quantized "1".
+    expect(mix('rgb(255, 0, 0)', 'rgba(0, 0, 255, 0.5)', 0.001)).toBe('rgba(255, 0, 0, 1)');
     expect(mix(a, b, 0.1)).toBe('rgba(209, 0, 46, 0.553)');
     expect(mix(a, b, 0.333)).toBe('rgba(128, 0, 127, 0.667)');
     expect(mix(a, b, 0.5)).toBe('rgba(85, 0, 170, 0.753)');
@@ -195,6 +203,13 @@ describe('OKLab', () => {
     expect(Math.abs(L - 0.539974)).toBeLessThan(2e-5);
     expect(Math.abs(A - 0.0962086)).toBeLessThan(2e-5);
     expect(Math.abs(B + 0.0928316)).toBeLessThan(2e-5);
+  });
+
+  it('writes colors losslessly: parsing colorToCss gives the same color', () => {
+    const c = { r: 218, g: 0, b: 37, alpha: 0.8754901960784314 };
+    expect(colorToCss(c)).toBe('rgb(218 0 37 / 87.54901960784314%)');
+    expect(parseColor(colorToCss(c)).alpha).toBeCloseTo(c.alpha, 15);
+    expect(colorToCss({ r: 1.5, g: -3, b: 300, alpha: 1 })).toBe('rgb(2, 0, 255)');
   });
 
   it('differs from sRGB in the middle and agrees at the ends', () => {

@@ -1,5 +1,10 @@
 import { describe, expect, it } from 'vitest';
+import { formatColor, parseColor } from '../../src/dom/color';
 import { complexInterpolator, parseComplex } from '../../src/dom/complex';
+
+/** How Chromium prints a value casteljau wrote: every color as getComputedStyle shows it. */
+const printed = (text: string): string =>
+  text.replace(/rgba?\([^)]*\)/g, (c) => formatColor(parseColor(c)));
 
 describe('parseComplex', () => {
   it('splits numbers and colors from literal text', () => {
@@ -24,8 +29,8 @@ describe('complexInterpolator', () => {
     expect(f(1)).toBe('10px 5px 20px rgb(255,0,0)');
     // Chromium 156 computes rgba(102, 0, 0, 0.627) 2.5px 1.25px 12.5px 0px for this pair at 0.25
     // (it moves the color first and adds the spread); the numbers and the color agree.
-    expect(f(0.25)).toBe('2.5px 1.25px 12.5px rgba(102, 0, 0, 0.627)');
-    expect(f(0.5)).toBe('5px 2.5px 15px rgba(170, 0, 0, 0.753)');
+    expect(printed(f(0.25))).toBe('2.5px 1.25px 12.5px rgba(102, 0, 0, 0.627)');
+    expect(printed(f(0.5))).toBe('5px 2.5px 15px rgba(170, 0, 0, 0.753)');
   });
 
   it('is discrete, flipping at 0.5, when the shapes differ', () => {
