@@ -4,11 +4,17 @@ import { parseEasing } from '../../src/easing/parse';
 import type { BeforeFlagEasingFunction } from '../../src/easing/types';
 import { computeTiming, createComputedTiming } from '../../src/timing/compute';
 import {
+  activeAfterBoundary,
+  beforeActiveBoundary,
+  CHROMIUM_PROGRESS_EPSILON,
+  CHROMIUM_RULES,
   calculateActiveDuration,
+  calculateActiveTime,
   calculateBeforeFlag,
   calculateCurrentIteration,
   calculateDirectedProgress,
   calculateEndTime,
+  calculateOverallProgress,
   calculatePhase,
   calculateSimpleIterationProgress,
   isCurrentDirectionForwards,
@@ -696,6 +702,16 @@ describe('the examples of docs/timing.md', () => {
     expect(calculateCurrentIteration('after', 2, 2, 1)).toBe(1);
     expect(isCurrentDirectionForwards(1, 'alternate')).toBe(false);
     expect(calculateDirectedProgress(0.25, false)).toBe(0.75);
+    expect(beforeActiveBoundary(-500, 1000)).toBe(0);
+    expect(activeAfterBoundary(0, 1000, 500)).toBe(500);
+    expect(calculatePhase(0, 0, 1000, false)).toBe('active');
+    expect(calculateActiveTime('after', 5000, 0, 1000, 'both')).toBe(1000);
+    expect(calculateOverallProgress('after', 0, 0, 3, 0)).toBe(3);
+    expect(isCurrentDirectionForwards(Number.POSITIVE_INFINITY, 'alternate-reverse')).toBe(true);
+    expect(
+      isCurrentDirectionForwards(Number.POSITIVE_INFINITY, 'alternate-reverse', CHROMIUM_RULES),
+    ).toBe(false);
+    expect(CHROMIUM_PROGRESS_EPSILON).toBe(4.440892098500626e-16);
     expect([calculateBeforeFlag('before', true), calculateBeforeFlag('after', false)]).toEqual([
       true,
       true,
