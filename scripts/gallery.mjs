@@ -19,17 +19,17 @@ const Y_MAX = 1.45;
 const px = (x) => PAD + x * (SIZE - 2 * PAD);
 const py = (y) => PAD + ((Y_MAX - y) / (Y_MAX - Y_MIN)) * (SIZE - 2 * PAD);
 const path = (f) => {
-  const n = 240;
+  const n = 160;
   const parts = [];
   for (let i = 0; i <= n; i++) {
     const x = i / n;
-    parts.push(`${i === 0 ? 'M' : 'L'}${px(x).toFixed(2)} ${py(f(x)).toFixed(2)}`);
+    parts.push(`${i === 0 ? 'M' : 'L'}${px(x).toFixed(1)} ${py(f(x)).toFixed(1)}`);
   }
   return parts.join('');
 };
 
 function svg(entry, formula) {
-  const unit = `M${px(0)} ${py(0)}H${px(1)}M${px(0)} ${py(1)}H${px(1)}`;
+  const unit = `M${px(0)} ${py(0).toFixed(1)}H${px(1)}M${px(0)} ${py(1).toFixed(1)}H${px(1)}`;
   const ghost = formula
     ? `<path d="${path(formula)}" fill="none" stroke="#999" stroke-width="1" stroke-dasharray="2 2"/>`
     : '';
@@ -72,12 +72,10 @@ function uniformCount(f, accuracy) {
 
 mkdirSync(`${root}docs/gallery`, { recursive: true });
 const byName = new Map(presetCatalog.map((e) => [e.name, e]));
-const rows = [
-  '| plot | preset | formula | CSS export |',
-  '| --- | --- | --- | --- |',
-];
+const rows = ['| plot | preset | formula | CSS export |', '| --- | --- | --- | --- |'];
 let greedyTotal = 0;
 let uniformTotal = 0;
+const ratios = [];
 for (const entry of presetCatalog) {
   const formula = entry.standsFor ? byName.get(entry.standsFor)?.easing : undefined;
   writeFileSync(`${root}docs/gallery/${entry.name}.svg`, svg(entry, formula));
@@ -86,24 +84,29 @@ for (const entry of presetCatalog) {
   const uniform = uniformCount(entry.easing, 0.001);
   greedyTotal += points;
   uniformTotal += uniform;
-  const fit = entry.kind === 'cubic-bezier' ? undefined : fitCubicBezier(entry.easing, { accuracy: 0.01 });
+  ratios.push(points / uniform);
+  const fit =
+    entry.kind === 'cubic-bezier' ? undefined : fitCubicBezier(entry.easing, { accuracy: 0.01 });
   const css = [];
   if (entry.kind === 'cubic-bezier') {
-    css.push(`\`${entry.formula}\`, max error ${entry.maxError} against \`${entry.standsFor}\` (dashed)`);
+    css.push(
+      `\`${entry.formula}\`, max error ${entry.maxError} against \`${entry.standsFor}\` (dashed)`,
+    );
   } else if (fit) {
     css.push(`\`${fit.text}\` (max error ${fit.maxError.toPrecision(2)})`);
   } else css.push('no cubic-bezier() within 0.01');
   css.push(
     `<details><summary>linear(), ${points} points (uniform: ${uniform})</summary><code>${linear}</code></details>`,
   );
-  const formulaText = entry.kind === 'cubic-bezier' ? `stands in for \`${entry.standsFor}\`` : entry.formula;
+  const formulaText =
+    entry.kind === 'cubic-bezier' ? `stands in for \`${entry.standsFor}\`` : entry.formula;
   rows.push(
     `| <img src="gallery/${entry.name}.svg" width="${SIZE}" height="${SIZE}" alt="${entry.name}"> | \`${entry.name}\` | ${formulaText.replaceAll('|', '\\|')} | ${css.join('<br>')} |`,
   );
 }
 rows.push(
   '',
-  `Over the ${presetCatalog.length} presets, \`toLinear\` at accuracy 0.001 needs ${greedyTotal} points in all; uniform sampling at the same accuracy needs ${uniformTotal} (${((100 * greedyTotal) / uniformTotal).toFixed(0)} %).`,
+  `Over the ${presetCatalog.length} presets, \`toLinear\` at accuracy 0.001 needs ${greedyTotal} points in all; uniform sampling at the same accuracy needs ${uniformTotal} (the circ family's vertical tangents alone need thousands). Per preset, the median ratio greedy/uniform is ${ratios.sort((a, b) => a - b)[Math.floor(ratios.length / 2)].toFixed(2)}; it is 1 only for the quad family, whose constant curvature makes uniform spacing optimal.`,
 );
 
 const doc = `${root}docs/presets.md`;
