@@ -130,14 +130,11 @@ export function computeTiming(
 
   const beforeActive = beforeActiveBoundary(delay, endTime);
   const activeAfter = activeAfterBoundary(delay, activeDuration, endTime);
-  const time = snapLocalTime(
-    chromium ? localTime / 1000 : localTime,
-    beforeActive,
-    activeAfter,
-    backwards,
-    rules.timeTolerance,
-  );
-  result.localTime = time * scale;
+  // The spec mode never snaps (snapLocalTime is the identity at tolerance 0): skip the call.
+  const time = chromium
+    ? snapLocalTime(localTime / 1000, beforeActive, activeAfter, backwards, rules.timeTolerance)
+    : localTime;
+  result.localTime = chromium ? time * 1000 : time;
 
   const phase = calculatePhase(time, beforeActive, activeAfter, backwards);
   result.phase = phase;
