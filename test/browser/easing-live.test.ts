@@ -238,9 +238,12 @@ describeBrowser('easing engine against live Chromium', () => {
   });
 
   it('the default mode equals Chromium for steps() and the step keywords, before flag included', () => {
+    // The one documented exception (src/easing/steps.ts): for jump-both at 2^31 − 1 steps
+    // Chromium's int overflow guard keeps jumps = count, the default mode uses count + 1.
     const failures: string[] = [];
     for (const s of samples) {
       if (s.kind !== 'steps' && !s.easing.startsWith('step-')) continue;
+      if (/^steps\(2147483647, jump-both\)$/.test(s.easing)) continue;
       const f = parseEasing(s.easing);
       s.inputs.forEach((x, i) => {
         const ours = f(x, s.before);
