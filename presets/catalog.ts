@@ -5,7 +5,7 @@
 import type { EasingFunction } from '../src/easing/index';
 import * as back from './back';
 import * as bounce from './bounce';
-import * as standins from './css-standins';
+import * as cssStandins from './css-standins';
 import * as elastic from './elastic';
 import * as penner from './penner';
 import { spring } from './spring';
@@ -46,7 +46,7 @@ const variants: readonly [string, string][] = [
   ['OutIn', '(1 − f(1 − 2x))/2, then (1 + f(2x − 1))/2'],
 ];
 /** [stand-in, its control values, the preset it imitates, measured max error (re-measured by test/presets/css-standins.test.ts)]. */
-const standinErrors: readonly [keyof typeof standins, string, string, number][] = [
+const standinErrors: readonly [keyof typeof cssStandins, string, string, number][] = [
   ['easeInSine', '0.12, 0, 0.39, 0', 'sineIn', 0.007556],
   ['easeOutSine', '0.61, 1, 0.88, 1', 'sineOut', 0.007556],
   ['easeInOutSine', '0.37, 0, 0.63, 1', 'sineInOut', 0.001972],
@@ -75,6 +75,7 @@ const standinErrors: readonly [keyof typeof standins, string, string, number][] 
 
 /** Every export of the formula modules by name (factories too; only preset names are looked up). */
 const all: Readonly<Record<string, unknown>> = { ...penner, ...back, ...elastic, ...bounce };
+const standins: Readonly<Record<string, EasingFunction>> = { ...cssStandins };
 
 function build(): PresetEntry[] {
   const entries: PresetEntry[] = [];

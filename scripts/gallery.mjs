@@ -4,6 +4,7 @@
 // CSS export (the best cubic-bezier() within 0.01 when there is one, and the linear() within
 // 0.001 with its point count against uniform sampling at the same accuracy).
 // Run: node --import tsx scripts/gallery.mjs        (deterministic; the output is committed)
+import { execFileSync } from 'node:child_process';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { presetCatalog } from '../presets/catalog.ts';
 import { fitCubicBezier } from '../presets/fit-cubic-bezier.ts';
@@ -117,4 +118,9 @@ const a = text.indexOf(start);
 const b = text.indexOf(end);
 if (a < 0 || b < a) throw new Error(`gallery: markers missing in ${doc}`);
 writeFileSync(doc, `${text.slice(0, a + start.length)}\n${rows.join('\n')}\n${text.slice(b)}`);
+// The table is then laid out the way `npm run lint` (biome) expects.
+execFileSync('npx', ['biome', 'check', '--write', 'docs/presets.md'], {
+  cwd: root,
+  stdio: 'inherit',
+});
 console.log(`gallery: ${presetCatalog.length} plots in docs/gallery/, table in docs/presets.md`);

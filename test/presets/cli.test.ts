@@ -5,6 +5,7 @@ import { fitCommand, linearCommand, listCommand } from '../../presets/cli';
 import * as presets from '../../presets/index';
 import { toLinear } from '../../presets/to-linear';
 import { parseEasing } from '../../src/easing/index';
+import { registeredDerivative } from '../../src/easing/registry';
 import { maxDeviation, readLinear } from './close';
 
 describe('catalog', () => {
@@ -18,6 +19,10 @@ describe('catalog', () => {
     const s = presets.spring();
     expect(findPreset('spring')?.duration).toBe(s.duration);
     expect(findPreset('spring')?.easing(0.3)).toBe(s.easing(0.3));
+    // Every preset carries its exact derivative.
+    for (const entry of presetCatalog) {
+      expect(registeredDerivative(entry.easing), `${entry.name}'`).toBeTypeOf('function');
+    }
     const names = presetCatalog.map((e) => e.name);
     expect(new Set(names).size).toBe(names.length);
     expect(findPreset('spring')?.kind).toBe('spring');

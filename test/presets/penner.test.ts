@@ -9,19 +9,27 @@ import { expectClose, grid } from './close';
 /** Inputs k/2³⁰, for which 1 − x, 2x and 2 − 2x are exact. */
 const dyadic = fc.integer({ min: 0, max: 2 ** 30 }).map((k) => k / 2 ** 30);
 
-const families = ['quad', 'cubic', 'quart', 'quint', 'sine', 'expo', 'circ'] as const;
 type Shapes = {
   in: EasingFunction;
   out: EasingFunction;
   inOut: EasingFunction;
   outIn: EasingFunction;
 };
-const shapes = (name: (typeof families)[number]): Shapes => ({
-  in: p[`${name}In`],
-  out: p[`${name}Out`],
-  inOut: p[`${name}InOut`],
-  outIn: p[`${name}OutIn`],
-});
+const table: Record<string, Shapes> = {
+  quad: { in: p.quadIn, out: p.quadOut, inOut: p.quadInOut, outIn: p.quadOutIn },
+  cubic: { in: p.cubicIn, out: p.cubicOut, inOut: p.cubicInOut, outIn: p.cubicOutIn },
+  quart: { in: p.quartIn, out: p.quartOut, inOut: p.quartInOut, outIn: p.quartOutIn },
+  quint: { in: p.quintIn, out: p.quintOut, inOut: p.quintInOut, outIn: p.quintOutIn },
+  sine: { in: p.sineIn, out: p.sineOut, inOut: p.sineInOut, outIn: p.sineOutIn },
+  expo: { in: p.expoIn, out: p.expoOut, inOut: p.expoInOut, outIn: p.expoOutIn },
+  circ: { in: p.circIn, out: p.circOut, inOut: p.circInOut, outIn: p.circOutIn },
+};
+const families = Object.keys(table);
+const shapes = (name: string): Shapes => {
+  const s = table[name];
+  if (!s) throw new Error(`no family ${name}`);
+  return s;
+};
 
 /** d3-ease's implementations of the same formulas. */
 const d3Same: [string, EasingFunction, (x: number) => number][] = [
