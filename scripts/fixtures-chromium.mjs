@@ -24,6 +24,7 @@ import {
   randomEdgeCubic,
   randomExtremeCubic,
   randomLinear,
+  randomSuspectTiming,
   randomTimingCase,
   smoothInputs,
   stepInputs,
@@ -131,6 +132,8 @@ const wptStrings = [
 const parseTexts = [...new Set([...parseStrings(rng, n(1500)), ...wptStrings])];
 
 // --- timing ---------------------------------------------------------------------------------
+const suspectTimings = [];
+for (let i = 0; i < n(400); i++) suspectTimings.push(randomSuspectTiming(rng));
 const timingCases = [];
 for (let i = 0; i < n(1800); i++) timingCases.push(randomTimingCase(rng));
 
@@ -307,6 +310,20 @@ for (let i = 0; i < timingCases.length; i += 100) {
   });
 }
 log(`timing: ${cases.length} cases, ${cases.reduce((s, c) => s + c.samples.length, 0)} samples`);
+const validation = [];
+{
+  const res = await probeBatch(
+    page,
+    suspectTimings.map((t) => ['validate', t]),
+  );
+  suspectTimings.forEach((timing, k) => {
+    validation.push({ timing, error: res[k] ? res[k].name : null });
+  });
+  log(
+    `validation: ${validation.length} suspect timings, ${validation.filter((v) => v.error).length} rejected`,
+  );
+}
+
 // The exactness claim behind the timing grid: times on k * 1000/512 ms (and on the finer
 // 1000/2^20 ms) survive Chromium's ms -> s -> ms conversion and give progress t / d exactly;
 // decimal times such as k * 0.1 ms do not.
@@ -354,6 +371,13 @@ const method =
   '-0 is written as 0. parse: effect.getTiming().easing after el.animate(keyframes, {duration: 1000, easing: text}), ' +
   'null when el.animate throws.';
 
+/** NaN fields as the string "NaN" (used in `validation` only; JSON has no NaN). */
+function encodeNaN(timing) {
+  const out = {};
+  for (const [k, v] of Object.entries(timing)) out[k] = Number.isNaN(v) ? 'NaN' : v;
+  return out;
+}
+
 /** JSON with one array element per line (readable diffs, compact size). */
 function writeJson(file, head, arrays) {
   const parts = [];
@@ -384,13 +408,14 @@ writeJson(
       'el.animate([{opacity: 0}, {opacity: 1}], timing), pause(), playbackRate = r, then for each time: currentTime = time, ' +
       'effect.getComputedTiming(). Times are integer multiples of 1000/2^20 ms (dyadic seconds, exact in Chromium), ' +
       'mostly on the 1000/512 ms grid; some are 1 or 2 units (0.95 us, 1.9 us) from a boundary, inside and outside ' +
-      "Chromium's 1 us tolerance. Check: of " +
+      "Chromium's 1 us tolerance. validation: timing dictionaries with suspect values given to el.animate; error is " +
+      "the name of what it threw (TypeError) or null when accepted; NaN is written as the string 'NaN'. Check: of " +
       `${exact.grid.of} random times k * 1000/512 ms, ${exact.grid.readBack} read back exactly from currentTime and ` +
       `${exact.grid.progress} gave progress === time / duration (duration ${exact.gridDuration} ms); on the 1000/2^20 ms grid ` +
       `${exact.fine.readBack} and ${exact.fine.progress} of ${exact.fine.of}; for decimal times k * 0.1 ms with duration 1234.5 ms ` +
       `only ${exact.decimal.readBack} and ${exact.decimal.progress} of ${exact.decimal.of}.`,
   },
-  { cases },
+  { cases, validation: validation.map((v) => ({ ...v, timing: encodeNaN(v.timing) })) },
 );
 if (checks.rejected.length)
   console.warn(`rejected easings (no samples): ${checks.rejected.join(' | ')}`);

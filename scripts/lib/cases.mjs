@@ -739,6 +739,46 @@ export function randomTimingCase(rng) {
   };
 }
 
+/** Field values that Web IDL or Web Animations may reject (Chromium decides which). */
+const SUSPECT_VALUES = {
+  delay: [Infinity, -Infinity, Number.NaN, -0, 1e300, '100', null],
+  endDelay: [Infinity, -Infinity, Number.NaN, -0, '-5'],
+  duration: [
+    -1,
+    -Infinity,
+    Infinity,
+    Number.NaN,
+    -0,
+    'auto',
+    'Auto',
+    'auto ',
+    '',
+    'abc',
+    '100',
+    null,
+  ],
+  iterations: [-1, -Infinity, Infinity, Number.NaN, -0, 0, 1e308, '2'],
+  iterationStart: [-0.5, -0, Number.NaN, Infinity, -Infinity, 1e308, '1'],
+  direction: ['forwards', 'Normal', '', 'reverse ', 'alternate'],
+  fill: ['Both', 'none ', '', 'auto', 'forward'],
+  easing: ['bogus', '', 'steps(0)', 'ease-in ease-out', 'linear(0)', 'EASE'],
+};
+
+/**
+ * A timing dictionary with one to three fields replaced by values Chromium may reject:
+ * non-finite or negative numbers, numeric strings, misspelled keywords, bad easings. Returns
+ * the dictionary as given to el.animate (NaN included, so not always JSON-encodable).
+ */
+export function randomSuspectTiming(rng) {
+  const base = { ...randomTimingCase(rng).timing };
+  const keys = Object.keys(SUSPECT_VALUES);
+  for (let i = rng.int(1, 3); i > 0; i--) {
+    const key = rng.pick(keys);
+    base[key] = rng.pick(SUSPECT_VALUES[key]);
+  }
+  return base;
+}
+
 /** Replaces ±Infinity by the strings "Infinity" / "-Infinity" (the fixture encoding), recursively. */
 export function encodeInfinities(value) {
   if (typeof value === 'number') {

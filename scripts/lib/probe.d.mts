@@ -22,6 +22,7 @@ export type ProbeCall =
     ]
   | readonly ['custom', string, readonly number[], number]
   | readonly ['parse', string]
+  | readonly ['validate', Record<string, unknown>]
   | readonly ['exactness', readonly number[], number]
   | readonly ['timing', Record<string, unknown>, number, readonly number[]];
 

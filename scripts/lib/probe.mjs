@@ -131,6 +131,15 @@ export function installProbe(durationMs) {
         return null;
       }
     },
+    /** null when el.animate(keyframes, timing) accepts the timing, else the error's name and message. */
+    validate: (timing) => {
+      try {
+        el.animate(KF, timing).cancel();
+        return null;
+      } catch (e) {
+        return { name: e.name, message: e.message };
+      }
+    },
     /** getComputedTiming() of a paused animation at each local time, after setting the playback rate. */
     timing: (timing, playbackRate, times) => {
       let a;

@@ -11,10 +11,15 @@
 import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, expect, it } from 'vitest';
 import type { TimingCase } from '../../scripts/lib/cases.mjs';
-import { PROBE_DURATION_MS, randomTimingCase } from '../../scripts/lib/cases.mjs';
+import {
+  PROBE_DURATION_MS,
+  randomSuspectTiming,
+  randomTimingCase,
+} from '../../scripts/lib/cases.mjs';
 import { clockSeed, createRng } from '../../scripts/lib/prng.mjs';
 import type { ProbeCall, TimingReading } from '../../scripts/lib/probe.mjs';
 import { openProbePage, probeBatch } from '../../scripts/lib/probe.mjs';
+import type { EffectTiming } from '../../src/timing/index';
 import { computeTiming, normalizeTiming } from '../../src/timing/index';
 import { describeBrowser, launchChromium } from './chromium';
 
@@ -30,6 +35,7 @@ describeBrowser('timing model against live Chromium', () => {
   let browser: Browser;
   let page: Page;
   let cases: { c: TimingCase; samples: readonly TimingReading[] }[] = [];
+  let validation: { timing: Record<string, unknown>; error: string | null }[] = [];
 
   beforeAll(async () => {
     console.log(`timing-live: ${replay}`);
@@ -42,6 +48,19 @@ describeBrowser('timing model against live Chromium', () => {
       page,
       generated.map((c): ProbeCall => ['timing', { ...c.timing }, c.playbackRate, c.times]),
     )) as ({ samples: TimingReading[] } | { error: string })[];
+    // Type-correct suspect timings only (numbers where EffectTiming has numbers): numeric
+    // strings and null are Web IDL conversions that the TypeScript types already exclude.
+    const numeric = ['delay', 'endDelay', 'iterations', 'iterationStart'];
+    const suspects: Record<string, unknown>[] = [];
+    while (suspects.length < 200) {
+      const t = randomSuspectTiming(rng);
+      if (numeric.every((k) => typeof t[k] === 'number')) suspects.push(t);
+    }
+    const verdicts = (await probeBatch(
+      page,
+      suspects.map((t): ProbeCall => ['validate', t]),
+    )) as ({ name: string } | null)[];
+    validation = suspects.map((timing, i) => ({ timing, error: verdicts[i]?.name ?? null }));
     cases = generated.map((c, i) => {
       const r = results[i];
       if (!r || 'error' in r) {
@@ -92,6 +111,36 @@ describeBrowser('timing model against live Chromium', () => {
     expect(
       failures,
       `${failures.length} of ${checked} samples differ (${replay})\n${failures.slice(0, 12).join('\n')}`,
+    ).toEqual([]);
+  });
+
+  it('normalizeTiming rejects (TypeError) exactly the timings el.animate rejects', () => {
+    const failures: string[] = [];
+    for (const { timing, error } of validation) {
+      let ours: string | null = null;
+      try {
+        normalizeTiming(timing as EffectTiming, { compat: 'chromium' });
+      } catch (e) {
+        ours = e instanceof Error ? e.name : String(e);
+      }
+      if (ours !== error) {
+        const shown = JSON.stringify(timing, (_k, v) =>
+          typeof v === 'number' && !Number.isFinite(v) ? String(v) : v,
+        );
+        failures.push(`${shown}: ours ${ours ?? 'accepts'}, Chromium ${error ?? 'accepts'}`);
+      }
+    }
+    expect(
+      validation.some((v) => v.error === null),
+      replay,
+    ).toBe(true);
+    expect(
+      validation.some((v) => v.error !== null),
+      replay,
+    ).toBe(true);
+    expect(
+      failures,
+      `${failures.length} of ${validation.length} verdicts differ (${replay})\n${failures.slice(0, 12).join('\n')}`,
     ).toEqual([]);
   });
 });
