@@ -68,8 +68,8 @@ export function chromiumCubicBezier(
 
   // InitSpline.
   const deltaT = 1.0 / (SPLINE_SAMPLES - 1);
-  const samples = new Float64Array(SPLINE_SAMPLES);
-  for (let i = 0; i < SPLINE_SAMPLES; i++) samples[i] = sampleCurveX(i * deltaT);
+  const samples: number[] = [];
+  for (let i = 0; i < SPLINE_SAMPLES; i++) samples.push(sampleCurveX(i * deltaT));
 
   // SolveCurveX(x, epsilon) with epsilon = kBezierEpsilon (so newton_epsilon = 1e-7 too).
   const solveCurveX = (x: number): number => {

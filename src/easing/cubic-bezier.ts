@@ -53,8 +53,23 @@ function ddMulD(a: readonly number[], b: number): [number, number] {
 
 // ------------------------------------------------------------------ the exact solver
 
-/** Largest number of solver steps; Halley from the guess needs 1–3, bisection the rest. */
-const MAX_STEPS = 80;
+/** Largest number of safeguarded steps (Halley needs 1–5; geometric bisection ≤ ~70). */
+const MAX_STEPS = 100;
+
+/**
+ * A start for x(t) = c·t + b·t² + a·t³ = x when no table guess is usable: the smallest root
+ * of the one-term balances c·t = x, b·t² = x, a·t³ = x (each term is the dominant one somewhere
+ * near 0), so that tiny x (down to subnormals) starts on the right scale instead of halving
+ * its way down from 1.
+ */
+function smallRootGuess(a: number, b: number, c: number, x: number): number {
+  let t = 1;
+  if (c > 0) t = Math.min(t, x / c);
+  if (b > 0) t = Math.min(t, Math.sqrt(x) / Math.sqrt(b));
+  if (a > 0) t = Math.min(t, Math.cbrt(x) / Math.cbrt(a));
+  // 0 only when the root is below the smallest subnormal: start (and stay) there.
+  return t > 0 ? Math.min(t, 0.5) : Number.MIN_VALUE;
+}
 
 /**
  * The t in [lo, hi] with ((a·t + b)·t + c)·t = x, for a non-decreasing cubic: safeguarded
@@ -65,18 +80,24 @@ const MAX_STEPS = 80;
 function solvePoly(a: number, b: number, c: number, x: number, guess: number): number {
   let lo = 0;
   let hi = 1;
-  let t = guess;
+  // Below 2^-20 the table's guess is on the wrong scale whenever a higher power of t dominates
+  // (x1 ≈ 0), so the one-term balance is used; it is within a factor 3 of the root there.
+  let t = guess > 0 && guess < 1 && x > 2 ** -20 ? guess : smallRootGuess(a, b, c, x);
   for (let i = 0; i < MAX_STEPS; i++) {
     const f = ((a * t + b) * t + c) * t - x;
     if (f < 0) lo = t;
     else if (f > 0) hi = t;
     else return t;
+    // Halley, written through r = f/x' so that no intermediate under- or overflows.
     const d = (3 * a * t + 2 * b) * t + c;
-    let next = t - (f * d) / (d * d - f * (3 * a * t + b));
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    const step = next - t;
+    const r = f / d;
+    let next = t - r / (1 - (r * (3 * a * t + b)) / d);
+    if (Math.abs(next - t) <= 2.3e-16 * t) return next;
+    if (!(next > lo && next < hi)) {
+      next = lo > 0 && hi > 64 * lo ? Math.sqrt(lo * hi) : 0.5 * (lo + hi);
+    }
     t = next;
-    if (Math.abs(step) <= 2.3e-16 * t || hi - lo <= 2.3e-16 * hi) return t;
+    if (hi - lo <= 2.3e-16 * hi) return t;
   }
   return t;
 }
@@ -88,18 +109,10 @@ function solvePoly(a: number, b: number, c: number, x: number, guess: number): n
  * a few ulps of its own terms, so a vanishing slope at t₀ (cubic-bezier(1, 0, 0, 1)) costs no
  * precision.
  */
-function solveInflection(
-  x0: number,
-  x0lo: number,
-  p: number,
-  q: number,
-  a: number,
-  ulo: number,
-  uhi: number,
-  x: number,
-): number {
-  let lo = ulo;
-  let hi = uhi;
+function solveInflection(inf: Inflection, x: number): number {
+  const { x0, x0lo, p, q, a } = inf;
+  let lo = -inf.t0;
+  let hi = 1 - inf.t0;
   const dx = x0 - x + x0lo;
   let u = Math.cbrt(-dx / a);
   if (!(u > lo && u < hi)) u = 0;
@@ -109,11 +122,12 @@ function solveInflection(
     else if (f > 0) hi = u;
     else return u;
     const d = p + u * (2 * q + 3 * a * u);
-    let next = u - (f * d) / (d * d - f * (q + 3 * a * u));
+    const r = f / d;
+    let next = u - r / (1 - (r * (q + 3 * a * u)) / d);
+    if (Math.abs(next - u) <= 2.3e-16 * Math.abs(u)) return next;
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    const step = next - u;
     u = next;
-    if (Math.abs(step) <= 2.3e-16 * Math.abs(u) || hi - lo <= 2.3e-16 * Math.max(-lo, hi)) break;
+    if (hi - lo <= 2.3e-16 * Math.max(-lo, hi)) break;
   }
   return u;
 }
@@ -156,7 +170,17 @@ interface Inflection {
 /** Slope threshold below which the interior inflection gets its own solve. */
 const FLAT_SLOPE = 0.25;
 
-function inflection(x1: number, x2: number): Inflection | undefined {
+function inflection(
+  ax: number,
+  bx: number,
+  cx: number,
+  x1: number,
+  x2: number,
+): Inflection | undefined {
+  // Cheap screen in double: the minimum slope c − b²/(3a) at t0 = −b/(3a).
+  if (!(ax > 0)) return undefined;
+  const guess = -bx / (3 * ax);
+  if (!(guess > 0 && guess < 1 && cx - (bx * bx) / (3 * ax) < 2 * FLAT_SLOPE)) return undefined;
   // Exact power-basis coefficients in double-double: c = 3x1, b = 3x2 − 6x1, a = 1 + 3x1 − 3x2.
   const c = twoProd(3, x1);
   const b = ddAdd(twoProd(3, x2), twoProd(-6, x1));
@@ -183,32 +207,148 @@ function inflection(x1: number, x2: number): Inflection | undefined {
   };
 }
 
-/** The exact solver's y(x) for x strictly inside (0, 1). */
-function exactSolver(x1: number, y1: number, x2: number, y2: number): EasingFunction {
+/** Number of t-uniform segments of the per-curve guess table. */
+const SEGMENTS = 16;
+/** Number of x-uniform cells of the index that maps x to its first candidate segment. */
+const CELLS = 32;
+/**
+ * The guess is accepted after one Householder step when that step is at most 2^-14·t: the
+ * step's error is then about K·(2^-14·t)⁴ ≈ 1.4e-17·K·t⁴ (fourth-order convergence; K is a
+ * ratio of x', x'', x''' that stays moderate on every curve whose slope does not nearly vanish,
+ * and the curves where it does take the safeguarded solve). Otherwise the safeguarded solve
+ * continues from the stepped value.
+ */
+const ACCEPT = 2 ** -14;
+/**
+ * Within 2^-20 of an end the table and the Householder step are skipped: the one-term-balance
+ * start of the safeguarded solve is better there, and the step's products could underflow for
+ * subnormal-scale control values.
+ */
+const TINY = 2 ** -20;
+
+/**
+ * The guess table of t(x): knots at t = j/8 with X_j = x(t_j), and on each segment the cubic
+ * Hermite interpolant of the inverse, t ≈ t_j + w·(c1 + w·(c2 + w·c3)) with w = x − X_j,
+ * matching t and dt/dx = 1/x'(t) at both knots (error ≈ 1e-5 on ordinary curves). Laid out as
+ * [X_j, t_j, c1, c2, c3] per segment, then +∞. A segment whose end slope x' is 0 (x1 = 0 or
+ * x2 = 1) gets non-finite coefficients, which send its inputs to the safeguarded solve.
+ * `cell[k]` is the last segment starting at or below k/16.
+ */
+function guessTable(a: number, b: number, c: number): { seg: number[]; cell: number[] } {
+  const h = 1 / SEGMENTS;
+  const seg: number[] = [];
+  let t = 0;
+  let xPrev = 0;
+  let mPrev = 1 / c;
+  for (let j = 1; j <= SEGMENTS; j++) {
+    const tNext = j * h;
+    const xNext = ((a * tNext + b) * tNext + c) * tNext;
+    const mNext = 1 / ((3 * a * tNext + 2 * b) * tNext + c);
+    const d = xNext - xPrev;
+    const secant = h / d;
+    seg.push(
+      xPrev,
+      t,
+      mPrev,
+      (3 * secant - 2 * mPrev - mNext) / d,
+      (mPrev + mNext - 2 * secant) / (d * d),
+    );
+    t = tNext;
+    xPrev = xNext;
+    mPrev = mNext;
+  }
+  seg.push(Number.POSITIVE_INFINITY);
+  const cell: number[] = [];
+  let j = 0;
+  for (let k = 0; k < CELLS; k++) {
+    while (j + 1 < SEGMENTS && (seg[5 * (j + 1)] as number) <= k / CELLS) j++;
+    cell.push(j);
+  }
+  return { seg, cell };
+}
+
+/**
+ * One Householder step of order 3 for f(t) = ((a·t + b)·t + c)·t − x (one division, quartic
+ * convergence): t − f·(f'² − f·f''/2) / (f'³ − f·f'·f'' + f²·f'''/6).
+ */
+function householderStep(a: number, b: number, c: number, x: number, t: number): number {
+  const f = ((a * t + b) * t + c) * t - x;
+  const d = (3 * a * t + 2 * b) * t + c;
+  const q = 3 * a * t + b;
+  return (f * (d * d - f * q)) / (d * (d * d - 2 * f * q) + a * f * f);
+}
+
+/**
+ * The default easing for a curve that is neither the identity nor x(t) = t: y(x) inside (0, 1)
+ * from the guess table, one Householder step and, when that step was not already tiny, the
+ * safeguarded solve; the end-tangent lines outside.
+ */
+function exactEasing(
+  x1: number,
+  y1: number,
+  x2: number,
+  y2: number,
+  g0: number,
+  g1: number,
+): EasingFunction {
   // Power basis of x(t) and of the mirrored curve x̃(s) = 1 − x(1 − s), whose control x values
   // are 1 − x2 and 1 − x1: solving x̃(s) = 1 − x for x > 1/2 keeps the root near 0 where the
   // Horner residual has relative accuracy.
   const c = 3 * x1;
   const b = 3 * x2 - 6 * x1;
   const a = 1 + 3 * x1 - 3 * x2;
-  const mx1 = 1 - x2;
-  const mx2 = 1 - x1;
-  const mc = 3 * mx1;
-  const mb = 3 * mx2 - 6 * mx1;
-  const ma = 1 + 3 * mx1 - 3 * mx2;
+  const mc = 3 * (1 - x2);
+  const mb = 3 * (1 - x1) - 6 * (1 - x2);
+  const ma = 1 + 3 * (1 - x2) - 3 * (1 - x1);
   const my1 = 1 - y2;
   const my2 = 1 - y1;
-  const inf = inflection(x1, x2);
+  const { seg, cell } = guessTable(a, b, c);
+  const inf = inflection(a, b, c, x1, x2);
   const huge = !(Math.abs(y1) <= 2 ** 1000 && Math.abs(y2) <= 2 ** 1000);
   return (x: number): number => {
+    if (!(x > 0 && x < 1)) {
+      if (x <= 0) return x === 0 || g0 === 0 ? 0 : finite(0 + g0 * x);
+      if (x >= 1) return x === 1 || g1 === 0 ? 1 : finite(1 + g1 * (x - 1));
+      return x; // NaN
+    }
     let y: number;
     if (inf !== undefined && Math.abs(x - inf.x0) <= inf.window) {
-      const u = solveInflection(inf.x0, inf.x0lo, inf.p, inf.q, inf.a, -inf.t0, 1 - inf.t0, x);
-      y = bernstein(y1, y2, inf.t0 + u);
-    } else if (x <= 0.5) {
-      y = bernstein(y1, y2, solvePoly(a, b, c, x, x));
+      y = bernstein(y1, y2, inf.t0 + solveInflection(inf, x));
+    } else if (x < TINY) {
+      y = bernstein(y1, y2, solvePoly(a, b, c, x, Number.NaN));
+    } else if (x > 1 - TINY) {
+      y = 1 - bernstein(my1, my2, solvePoly(ma, mb, mc, 1 - x, Number.NaN));
     } else {
-      y = 1 - bernstein(my1, my2, solvePoly(ma, mb, mc, 1 - x, 1 - x));
+      let j = cell[(x * CELLS) | 0] as number;
+      while (x >= (seg[5 * j + 5] as number)) j++;
+      const k = 5 * j;
+      const w = x - (seg[k] as number);
+      const guess =
+        (seg[k + 1] as number) +
+        w * ((seg[k + 2] as number) + w * ((seg[k + 3] as number) + w * (seg[k + 4] as number)));
+      if (x <= 0.5) {
+        let step = householderStep(a, b, c, x, guess);
+        let t = guess - step;
+        if (!(Math.abs(step) <= ACCEPT * t)) {
+          step = householderStep(a, b, c, x, t);
+          t -= step;
+          if (!(Math.abs(step) <= ACCEPT * t)) t = solvePoly(a, b, c, x, t);
+        }
+        const s = 1 - t;
+        y = 3 * t * s * (s * y1 + t * y2) + t * t * t;
+      } else {
+        const xm = 1 - x;
+        const sg = 1 - guess;
+        let step = householderStep(ma, mb, mc, xm, sg);
+        let s = sg - step;
+        if (!(Math.abs(step) <= ACCEPT * s)) {
+          step = householderStep(ma, mb, mc, xm, s);
+          s -= step;
+          if (!(Math.abs(step) <= ACCEPT * s)) s = solvePoly(ma, mb, mc, xm, s);
+        }
+        const t = 1 - s;
+        y = 1 - (3 * s * t * (t * my1 + s * my2) + s * s * s);
+      }
     }
     return huge ? finite(y) : y;
   };
@@ -267,27 +407,55 @@ export function cubicBezier(
 
   const g0 = startGradient(x1, y1, x2, y2);
   const g1 = endGradient(x1, y1, x2, y2);
-  const outside = (x: number): number =>
-    x < 0 ? finite(g0 * x) : x > 1 ? finite(1 + g1 * (x - 1)) : x === 0 ? 0 : x === 1 ? 1 : x;
-
   let easing: EasingFunction;
   if (x1 === y1 && x2 === y2) {
     // The identity: y(t) = x(t) for every t, and both extension slopes are 1.
-    easing = (x: number): number => x;
+    easing = (x: number): number => x + 0; // + 0 turns −0 into 0, like every other curve
   } else if (3 * x1 === 1 && 3 * x2 === 2) {
-    // x(t) = t to within one rounding of the control values: t = x.
-    easing = (x: number): number => (x > 0 && x < 1 ? bernstein(y1, y2, x) : outside(x));
+    // x(t) = t to within one rounding of the control values (3·x1 and 3·x2 round to 1 and 2).
+    easing = (x: number): number => {
+      if (x > 0 && x < 1) return bernstein(y1, y2, x);
+      if (x <= 0) return x === 0 || g0 === 0 ? 0 : finite(0 + g0 * x);
+      if (x >= 1) return x === 1 || g1 === 0 ? 1 : finite(1 + g1 * (x - 1));
+      return x;
+    };
   } else {
-    const inside = exactSolver(x1, y1, x2, y2);
-    easing = (x: number): number => (x > 0 && x < 1 ? inside(x) : outside(x));
+    easing = exactEasing(x1, y1, x2, y2, g0, g1);
   }
   return registerEasing(easing, description, cubicBezierDerivative(x1, y1, x2, y2, g0, g1));
 }
 
 /**
+ * dy/dx = y'(t)/x'(t) for coefficient sets (ax, bx, cx) and (ay, by, cy) at t, with the limit
+ * by l'Hôpital on the next derivatives where x'(t) = 0 (an infinite limit is ±MAX_VALUE).
+ * `dx1` is x'(t), passed in because the inflection frame computes it more accurately.
+ */
+function slope(
+  ax: number,
+  bx: number,
+  ay: number,
+  by: number,
+  cy: number,
+  t: number,
+  dx1: number,
+): number {
+  const dy1 = (3 * ay * t + 2 * by) * t + cy;
+  if (dx1 > 0) return finite(dy1 / dx1);
+  if (dy1 !== 0) return dy1 > 0 ? MAX : -MAX;
+  const dx2 = 3 * ax * t + bx;
+  const dy2 = 3 * ay * t + by;
+  if (dx2 !== 0) return finite(dy2 / dx2);
+  if (dy2 !== 0) return dy2 * (t < 0.5 ? 1 : -1) > 0 ? MAX : -MAX;
+  return ax === 0 ? 0 : finite(ay / ax);
+}
+
+/**
  * dy/dx of the default cubicBezier easing: y'(t)/x'(t) at the solved t inside [0, 1] (at 0 and
- * 1 the one-sided limit from inside), the extension slopes outside. Where x'(t) = 0 the limit
- * is taken by l'Hôpital on the next derivatives; an infinite limit returns ±Number.MAX_VALUE.
+ * 1 the one-sided limit from inside), the extension slopes outside. The t solve mirrors the
+ * curve for x > 1/2 and uses the inflection frame where the easing does, so the slope is
+ * evaluated where x'(t) has relative accuracy. Where x'(t) = 0 the limit is taken by l'Hôpital;
+ * an infinite limit (a vertical tangent) returns ±Number.MAX_VALUE. The solver state is built
+ * on the first call, so an unused derivative costs nothing.
  */
 function cubicBezierDerivative(
   x1: number,
@@ -297,49 +465,40 @@ function cubicBezierDerivative(
   g0: number,
   g1: number,
 ): EasingFunction {
-  const cx = 3 * x1;
-  const bx = 3 * x2 - 6 * x1;
-  const ax = 1 + 3 * x1 - 3 * x2;
-  const cy = 3 * y1;
-  const by = 3 * y2 - 6 * y1;
-  const ay = 1 + 3 * y1 - 3 * y2;
-  const solve = exactT(x1, x2);
+  let inside: ((x: number) => number) | undefined;
+  const build = (): ((x: number) => number) => {
+    const c = 3 * x1;
+    const b = 3 * x2 - 6 * x1;
+    const a = 1 + 3 * x1 - 3 * x2;
+    const mc = 3 * (1 - x2);
+    const mb = 3 * (1 - x1) - 6 * (1 - x2);
+    const ma = 1 + 3 * (1 - x2) - 3 * (1 - x1);
+    const cy = 3 * y1;
+    const by = 3 * y2 - 6 * y1;
+    const ay = 1 + 3 * y1 - 3 * y2;
+    const mcy = 3 * (1 - y2);
+    const mby = 3 * (1 - y1) - 6 * (1 - y2);
+    const may = 1 + 3 * (1 - y2) - 3 * (1 - y1);
+    const inf = inflection(a, b, c, x1, x2);
+    return (x: number): number => {
+      if (inf !== undefined && Math.abs(x - inf.x0) <= inf.window) {
+        const u = solveInflection(inf, x);
+        const dx1 = inf.p + u * (2 * inf.q + 3 * inf.a * u);
+        return slope(a, b, ay, by, cy, inf.t0 + u, dx1);
+      }
+      if (x <= 0.5) {
+        const t = x === 0 ? 0 : solvePoly(a, b, c, x, x);
+        return slope(a, b, ay, by, cy, t, (3 * a * t + 2 * b) * t + c);
+      }
+      const s = x === 1 ? 0 : solvePoly(ma, mb, mc, 1 - x, 1 - x);
+      return slope(ma, mb, may, mby, mcy, s, (3 * ma * s + 2 * mb) * s + mc);
+    };
+  };
   return (x: number): number => {
     if (Number.isNaN(x)) return x;
     if (x < 0) return g0;
     if (x > 1) return g1;
-    const t = solve(x);
-    // Derivatives of x and y in t, orders 1..3.
-    const dx1 = (3 * ax * t + 2 * bx) * t + cx;
-    const dy1 = (3 * ay * t + 2 * by) * t + cy;
-    if (dx1 > 1e-300) return finite(dy1 / dx1);
-    if (dy1 !== 0) return dy1 > 0 ? MAX : -MAX;
-    const dx2 = 6 * ax * t + 2 * bx;
-    const dy2 = 6 * ay * t + 2 * by;
-    if (dx2 !== 0) return finite(dy2 / dx2);
-    if (dy2 !== 0) return dy2 * (t < 0.5 ? 1 : -1) > 0 ? MAX : -MAX;
-    return finite(ay / ax);
-  };
-}
-
-/** t(x) for x in [0, 1] with the exact solver's choices (mirror, inflection). */
-function exactT(x1: number, x2: number): (x: number) => number {
-  const c = 3 * x1;
-  const b = 3 * x2 - 6 * x1;
-  const a = 1 + 3 * x1 - 3 * x2;
-  const mc = 3 * (1 - x2);
-  const mb = 3 * (1 - x1) - 6 * (1 - x2);
-  const ma = 1 + 3 * (1 - x2) - 3 * (1 - x1);
-  const inf = inflection(x1, x2);
-  return (x: number): number => {
-    if (x <= 0) return 0;
-    if (x >= 1) return 1;
-    if (inf !== undefined && Math.abs(x - inf.x0) <= inf.window) {
-      return (
-        inf.t0 + solveInflection(inf.x0, inf.x0lo, inf.p, inf.q, inf.a, -inf.t0, 1 - inf.t0, x)
-      );
-    }
-    if (x <= 0.5) return solvePoly(a, b, c, x, x);
-    return 1 - solvePoly(ma, mb, mc, 1 - x, 1 - x);
+    if (inside === undefined) inside = build();
+    return inside(x);
   };
 }

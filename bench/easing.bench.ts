@@ -1,0 +1,229 @@
+/**
+ * cubic-bezier easing: casteljau's exact and chromium solvers against the JS peers.
+ *
+ *   npx tsx bench/easing.bench.ts            (or: npm run bench -- easing)
+ *
+ * Three questions, every contender on the same pre-generated inputs, in one process:
+ *   (a) one hot curve (`ease`), 10^6 random x in (0, 1): ns per call;
+ *   (b) 1000 random curves (x1, x2 ~ U[0,1], y1, y2 ~ U[-2,3]) × 1000 random x: ns per call;
+ *   (c) construction of a curve: ns per factory call (1000 curves per round).
+ * Plus the max |error in y| of each contender against the correctly rounded reference
+ * (test/support/reference-bezier.ts) on a subset of (a) and (b). The "floor" is the bare
+ * polynomial y(t) evaluated at t = x, which no solver can beat. Ratios are to bezier-easing
+ * 3.2.0 in the same run (the machine is shared, so only ratios within one run mean anything).
+ */
+
+import { cubicBezier as animeCubicBezier } from 'animejs';
+import BezierEasing from 'bezier-easing';
+import BezierEasing2 from 'bezier-easing-2';
+import { gsap } from 'gsap';
+import { CustomEase } from 'gsap/CustomEase';
+import { cubicBezier as motionCubicBezier } from 'motion';
+import { cubicBezier as popmotionCubicBezier } from 'popmotion';
+import { cubicBezier } from '../src/easing/cubic-bezier';
+import { referenceCubicBezier } from '../test/support/reference-bezier';
+
+gsap.registerPlugin(CustomEase);
+
+type Easing = (x: number) => number;
+type Factory = (x1: number, y1: number, x2: number, y2: number) => Easing;
+
+let gsapId = 0;
+const floorFactory: Factory = (x1, y1, x2, y2) => {
+  const c = 3 * y1;
+  const b = 3 * y2 - 6 * y1;
+  const a = 1 + 3 * y1 - 3 * y2;
+  void x1;
+  void x2;
+  return (t) => ((a * t + b) * t + c) * t;
+};
+
+const contenders: { name: string; make: Factory; exact: boolean }[] = [
+  { name: 'bezier-easing 3.2.0', make: (a, b, c, d) => BezierEasing(a, b, c, d), exact: true },
+  { name: 'casteljau (default)', make: (a, b, c, d) => cubicBezier(a, b, c, d), exact: true },
+  {
+    name: 'casteljau chromium',
+    make: (a, b, c, d) => cubicBezier(a, b, c, d, { compat: 'chromium' }),
+    exact: false,
+  },
+  { name: 'bezier-easing 2.1.0', make: (a, b, c, d) => BezierEasing2(a, b, c, d), exact: false },
+  { name: 'motion', make: (a, b, c, d) => motionCubicBezier(a, b, c, d), exact: false },
+  { name: 'popmotion', make: (a, b, c, d) => popmotionCubicBezier(a, b, c, d), exact: false },
+  { name: 'anime.js 4', make: (a, b, c, d) => animeCubicBezier(a, b, c, d), exact: false },
+  {
+    name: 'GSAP CustomEase',
+    make: (a, b, c, d) => {
+      const ease = CustomEase.create(`c${gsapId++ % 4096}`, `${a},${b},${c},${d}`);
+      return (x: number) => ease(x);
+    },
+    exact: false,
+  },
+  { name: 'floor: y(t) at t = x', make: floorFactory, exact: false },
+];
+
+// ------------------------------------------------------------------ inputs (seeded)
+let seed = 20261213;
+const random = (): number => {
+  seed = (seed + 0x6d2b79f5) | 0;
+  let t = Math.imul(seed ^ (seed >>> 15), 1 | seed);
+  t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
+  return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+};
+const N = 1_000_000;
+const xs = new Float64Array(N);
+for (let i = 0; i < N; i++) xs[i] = random() || 0.5;
+const CURVES = 1000;
+const curves = new Float64Array(4 * CURVES);
+for (let i = 0; i < CURVES; i++) {
+  curves[4 * i] = random();
+  curves[4 * i + 1] = -2 + 5 * random();
+  curves[4 * i + 2] = random();
+  curves[4 * i + 3] = -2 + 5 * random();
+}
+const HOT: [number, number, number, number] = [0.25, 0.1, 0.25, 1];
+
+// ------------------------------------------------------------------ timed loops
+// Each contender gets its own copy of each loop (new Function), so call sites stay monomorphic.
+type HotLoop = (f: Easing, xs: Float64Array) => number;
+type ManyLoop = (fs: Easing[], xs: Float64Array) => number;
+type BuildLoop = (make: Factory, curves: Float64Array, out: Easing[]) => number;
+const hotLoop = (): HotLoop =>
+  new Function(
+    'f',
+    'xs',
+    'let s = 0; for (let i = 0; i < xs.length; i++) s += f(xs[i]); return s;',
+  ) as HotLoop;
+const manyLoop = (): ManyLoop =>
+  new Function(
+    'fs',
+    'xs',
+    'let s = 0; for (let c = 0; c < fs.length; c++) { const f = fs[c]; const o = c * 1000; for (let i = 0; i < 1000; i++) s += f(xs[o + i]); } return s;',
+  ) as ManyLoop;
+const buildLoop = (): BuildLoop =>
+  new Function(
+    'make',
+    'curves',
+    'out',
+    'for (let i = 0; i < out.length; i++) out[i] = make(curves[4 * i], curves[4 * i + 1], curves[4 * i + 2], curves[4 * i + 3]); return out.length;',
+  ) as BuildLoop;
+
+const now = (): number => performance.now();
+const gc = (globalThis as { gc?: () => void }).gc;
+
+function median(values: number[]): number {
+  const s = [...values].sort((a, b) => a - b);
+  return s[Math.floor(s.length / 2)] as number;
+}
+
+// ------------------------------------------------------------------ accuracy
+const hotRef = referenceCubicBezier(...HOT);
+const HOT_CHECK = 20_000;
+const hotExpected = new Float64Array(HOT_CHECK);
+for (let i = 0; i < HOT_CHECK; i++) hotExpected[i] = hotRef(xs[i] as number);
+const MANY_CHECK_CURVES = 200;
+const MANY_CHECK_XS = 100;
+const manyExpected = new Float64Array(MANY_CHECK_CURVES * MANY_CHECK_XS);
+for (let c = 0; c < MANY_CHECK_CURVES; c++) {
+  const ref = referenceCubicBezier(
+    curves[4 * c] as number,
+    curves[4 * c + 1] as number,
+    curves[4 * c + 2] as number,
+    curves[4 * c + 3] as number,
+  );
+  for (let i = 0; i < MANY_CHECK_XS; i++) {
+    manyExpected[c * MANY_CHECK_XS + i] = ref(xs[c * 1000 + i] as number);
+  }
+}
+
+interface Row {
+  name: string;
+  hot: number;
+  many: number;
+  build: number;
+  errHot: number;
+  errMany: number;
+}
+const rows: Row[] = [];
+const ROUNDS = Number(process.env.ROUNDS ?? 7);
+
+for (const contender of contenders) {
+  const hotF = contender.make(...HOT);
+  const fs: Easing[] = [];
+  for (let c = 0; c < CURVES; c++) {
+    fs.push(
+      contender.make(
+        curves[4 * c] as number,
+        curves[4 * c + 1] as number,
+        curves[4 * c + 2] as number,
+        curves[4 * c + 3] as number,
+      ),
+    );
+  }
+  // Correctness first (every contender must give right-ish values, or its timing is void).
+  let errHot = 0;
+  for (let i = 0; i < HOT_CHECK; i++) {
+    errHot = Math.max(errHot, Math.abs(hotF(xs[i] as number) - (hotExpected[i] as number)));
+  }
+  let errMany = 0;
+  for (let c = 0; c < MANY_CHECK_CURVES; c++) {
+    const f = fs[c] as Easing;
+    for (let i = 0; i < MANY_CHECK_XS; i++) {
+      const e = Math.abs(
+        f(xs[c * 1000 + i] as number) - (manyExpected[c * MANY_CHECK_XS + i] as number),
+      );
+      errMany = Math.max(errMany, e);
+    }
+  }
+  if (!(errHot < 0.1) && contender.name !== 'floor: y(t) at t = x') {
+    throw new Error(`${contender.name}: wrong values (max error ${errHot} on the hot curve)`);
+  }
+
+  const hot = hotLoop();
+  const many = manyLoop();
+  const build = buildLoop();
+  const built: Easing[] = new Array(CURVES);
+  // Warm-up.
+  hot(hotF, xs.subarray(0, 100_000));
+  many(fs.slice(0, 100), xs);
+  build(contender.make, curves, built.slice(0, 200));
+  const tHot: number[] = [];
+  const tMany: number[] = [];
+  const tBuild: number[] = [];
+  let sink = 0;
+  for (let r = 0; r < ROUNDS; r++) {
+    gc?.();
+    let t = now();
+    sink += hot(hotF, xs);
+    tHot.push(((now() - t) * 1e6) / N);
+    t = now();
+    sink += many(fs, xs);
+    tMany.push(((now() - t) * 1e6) / N);
+    t = now();
+    sink += build(contender.make, curves, built);
+    tBuild.push(((now() - t) * 1e6) / CURVES);
+  }
+  if (Number.isNaN(sink)) console.log('(sink NaN)');
+  rows.push({
+    name: contender.name,
+    hot: median(tHot),
+    many: median(tMany),
+    build: median(tBuild),
+    errHot,
+    errMany,
+  });
+}
+
+const base = rows[0] as Row;
+const f1 = (v: number): string => (v >= 100 ? v.toFixed(0) : v.toFixed(1));
+const fe = (v: number): string => (v === 0 ? '0' : v.toExponential(1));
+const fr = (v: number, b: number): string => (v / b).toFixed(2);
+console.log(`node ${process.version}, ${ROUNDS} rounds, median ns per call`);
+console.log(
+  '| contender | (a) hot curve ns | ratio | (b) 1000 curves ns | ratio | (c) construct ns | ratio | max err (a) | max err (b) |',
+);
+console.log('|---|---|---|---|---|---|---|---|---|');
+for (const r of rows) {
+  console.log(
+    `| ${r.name} | ${f1(r.hot)} | ${fr(r.hot, base.hot)} | ${f1(r.many)} | ${fr(r.many, base.many)} | ${f1(r.build)} | ${fr(r.build, base.build)} | ${fe(r.errHot)} | ${fe(r.errMany)} |`,
+  );
+}
