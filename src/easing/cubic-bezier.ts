@@ -405,8 +405,8 @@ export function cubicBezier(
     return registerEasing((x: number) => chromium.solve(x), description, chromium.slope);
   }
 
-  const g0 = startGradient(x1, y1, x2, y2);
-  const g1 = endGradient(x1, y1, x2, y2);
+  const g0 = startGradient(x1, y1, x2, y2) + 0; // + 0: a zero slope is +0, never −0
+  const g1 = endGradient(x1, y1, x2, y2) + 0;
   let easing: EasingFunction;
   if (x1 === y1 && x2 === y2) {
     // The identity: y(t) = x(t) for every t, and both extension slopes are 1.
@@ -426,27 +426,25 @@ export function cubicBezier(
 }
 
 /**
- * dy/dx = y'(t)/x'(t) for coefficient sets (ax, bx, cx) and (ay, by, cy) at t, with the limit
- * by l'Hôpital on the next derivatives where x'(t) = 0 (an infinite limit is ±MAX_VALUE).
- * `dx1` is x'(t), passed in because the inflection frame computes it more accurately.
+ * dy/dx = y'(t)/x'(t) at t, for x(t) with power-basis coefficients (ax, bx, ·) and y(t) with
+ * control values y1, y2, where x'(t) = dx1 is passed in (the inflection frame computes it more
+ * accurately). y's derivatives are taken in Bernstein form and scaled by 1/4, so control values
+ * up to ±MAX_VALUE cannot overflow into NaN:
+ *   y'/12 = (y1·(1−t)(1−3t) + y2·t(2−3t) + t²)/4,  y''/24 = (y1·(3t−2) + y2·(1−3t) + t)/4.
+ * Where x'(t) = 0 the limit is taken by l'Hôpital on the next derivatives; an infinite limit is
+ * ±MAX_VALUE.
  */
-function slope(
-  ax: number,
-  bx: number,
-  ay: number,
-  by: number,
-  cy: number,
-  t: number,
-  dx1: number,
-): number {
-  const dy1 = (3 * ay * t + 2 * by) * t + cy;
-  if (dx1 > 0) return finite(dy1 / dx1);
+function slope(ax: number, bx: number, y1: number, y2: number, t: number, dx1: number): number {
+  const q1 = y1 / 4;
+  const q2 = y2 / 4;
+  const dy1 = q1 * ((1 - t) * (1 - 3 * t)) + q2 * (t * (2 - 3 * t)) + (t * t) / 4;
+  if (dx1 > 0) return finite((dy1 / dx1) * 12);
   if (dy1 !== 0) return dy1 > 0 ? MAX : -MAX;
   const dx2 = 3 * ax * t + bx;
-  const dy2 = 3 * ay * t + by;
-  if (dx2 !== 0) return finite(dy2 / dx2);
+  const dy2 = q1 * (3 * t - 2) + q2 * (1 - 3 * t) + t / 4;
+  if (dx2 !== 0) return finite((dy2 / dx2) * 12);
   if (dy2 !== 0) return dy2 * (t < 0.5 ? 1 : -1) > 0 ? MAX : -MAX;
-  return ax === 0 ? 0 : finite(ay / ax);
+  return finite(((3 * q1 - 3 * q2 + 0.25) / ax) * 4);
 }
 
 /**
@@ -473,25 +471,19 @@ function cubicBezierDerivative(
     const mc = 3 * (1 - x2);
     const mb = 3 * (1 - x1) - 6 * (1 - x2);
     const ma = 1 + 3 * (1 - x2) - 3 * (1 - x1);
-    const cy = 3 * y1;
-    const by = 3 * y2 - 6 * y1;
-    const ay = 1 + 3 * y1 - 3 * y2;
-    const mcy = 3 * (1 - y2);
-    const mby = 3 * (1 - y1) - 6 * (1 - y2);
-    const may = 1 + 3 * (1 - y2) - 3 * (1 - y1);
     const inf = inflection(a, b, c, x1, x2);
     return (x: number): number => {
       if (inf !== undefined && Math.abs(x - inf.x0) <= inf.window) {
         const u = solveInflection(inf, x);
         const dx1 = inf.p + u * (2 * inf.q + 3 * inf.a * u);
-        return slope(a, b, ay, by, cy, inf.t0 + u, dx1);
+        return slope(a, b, y1, y2, inf.t0 + u, dx1);
       }
       if (x <= 0.5) {
         const t = x === 0 ? 0 : solvePoly(a, b, c, x, x);
-        return slope(a, b, ay, by, cy, t, (3 * a * t + 2 * b) * t + c);
+        return slope(a, b, y1, y2, t, (3 * a * t + 2 * b) * t + c);
       }
       const s = x === 1 ? 0 : solvePoly(ma, mb, mc, 1 - x, 1 - x);
-      return slope(ma, mb, may, mby, mcy, s, (3 * ma * s + 2 * mb) * s + mc);
+      return slope(ma, mb, 1 - y2, 1 - y1, s, (3 * ma * s + 2 * mb) * s + mc);
     };
   };
   return (x: number): number => {
