@@ -49,6 +49,10 @@ export function bezierPoint<P extends Point>(curve: Curve<P>, t: number): P {
   const dim = curveDimension('bezierPoint', 'curve', curve, 1);
   checkUnit('bezierPoint', 't', t);
   const n = curve.length - 1;
+  if (t === 0 || t === 1) {
+    const e = curve[t === 0 ? 0 : n];
+    return makePoint<P>(dim, e.x, e.y, e.z ?? 0);
+  }
   const s = 1 - t;
   if (n === 3) {
     const p0 = curve[0];

@@ -49,6 +49,7 @@ export function bernsteinRoots(c: ArrayLike<number>): number[] {
   for (let i = 0; i < c.length; i++) scale = Math.max(scale, Math.abs(c[i]));
   const out: number[] = [];
   if (scale === 0 || c.length < 2) return out;
+  budget.nodes = 0;
   isolate(Array.from(c as ArrayLike<number>), 0, 1, scale, out, 0);
   out.sort((p, q) => p - q);
   const unique: number[] = [];
@@ -59,10 +60,21 @@ export function bernsteinRoots(c: ArrayLike<number>): number[] {
   return unique;
 }
 
+/** Subdivision work counter: isolation stops refining after 4096 intervals. */
+const budget = { nodes: 0 };
+
 function isolate(c: number[], a: number, b: number, scale: number, out: number[], depth: number) {
   const n = c.length - 1;
   if (c[0] === 0 && a === 0) out.push(0);
   if (c[n] === 0) out.push(b);
+  // Coefficients at rounding level of the whole polynomial: f is indistinguishable from 0 here,
+  // so report one candidate and stop (this also bounds the work on noise-level polynomials).
+  let local = 0;
+  for (let i = 0; i <= n; i++) local = Math.max(local, Math.abs(c[i]));
+  if (local <= 8 * Number.EPSILON * (n + 1) * scale) {
+    out.push(0.5 * (a + b));
+    return;
+  }
   let changes = 0;
   let sign = 0;
   for (let i = 0; i <= n; i++) {
@@ -77,7 +89,7 @@ function isolate(c: number[], a: number, b: number, scale: number, out: number[]
     out.push(a + (b - a) * illinois(c));
     return;
   }
-  if (b - a < 1e-12 || depth > 60) {
+  if (b - a < 1e-12 || depth > 60 || ++budget.nodes > 4096) {
     const mid = 0.5;
     if (Math.abs(bernsteinValue(c, mid)) <= 1e-9 * scale) out.push(a + (b - a) * mid);
     return;
@@ -98,21 +110,28 @@ function isolate(c: number[], a: number, b: number, scale: number, out: number[]
   isolate(right, m, b, scale, out, depth + 1);
 }
 
-/** The single root in (0, 1) of a Bernstein polynomial whose end values differ in sign. */
+/**
+ * The single root in (0, 1) of a Bernstein polynomial whose end values differ in sign: the
+ * Illinois variant of regula falsi, with a bisection step whenever an iteration fails to halve
+ * the bracket (so very unequal end values cannot stall it); stops when the bracket is < 1e-15.
+ */
 function illinois(c: number[]): number {
   let lo = 0;
   let hi = 1;
   let flo = c[0];
   let fhi = c[c.length - 1];
   let side = 0;
+  let bisect = false;
+  // The sign at lo never changes; compare with it (the Illinois halving may underflow flo to 0).
+  const lowPositive = flo > 0;
   let u = 0.5;
-  for (let it = 0; it < 200; it++) {
-    const prev = u;
-    u = (lo * fhi - hi * flo) / (fhi - flo);
+  for (let it = 0; it < 200 && hi - lo > 1e-15; it++) {
+    const width = hi - lo;
+    u = bisect ? 0.5 * (lo + hi) : (lo * fhi - hi * flo) / (fhi - flo);
     if (!(u > lo && u < hi)) u = 0.5 * (lo + hi);
     const f = bernsteinValue(c, u);
-    if (f === 0 || (it > 0 && Math.abs(u - prev) <= 1e-16)) return u;
-    if (f > 0 === flo > 0) {
+    if (f === 0) return u;
+    if (f > 0 === lowPositive) {
       lo = u;
       flo = f;
       if (side === -1) fhi *= 0.5;
@@ -123,7 +142,7 @@ function illinois(c: number[]): number {
       if (side === 1) flo *= 0.5;
       side = 1;
     }
-    if (hi - lo <= 1e-15) break;
+    bisect = hi - lo > 0.5 * width;
   }
   return u;
 }
