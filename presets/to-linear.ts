@@ -12,18 +12,23 @@
  *    (k/1000/2ⁱ), so the printed percentages are the grid exactly. Where a finest cell still
  *    fails (an infinite slope, like circIn's at 1), rⱼ falls back to twice the largest chord
  *    deviation at 15 interior samples: an estimate there, not a certificate.
- * 2. Greedy. From the current vertex a, the farthest node b is found by galloping then binary
- *    search such that the chord from (a, ŷₐ) to (b, ŷ_b) — ŷ the printed, rounded outputs —
- *    satisfies, on every cell j in [a, b),  max(|f(xⱼ) − L(xⱼ)|, |f(xⱼ₊₁) − L(xⱼ₊₁)|) + rⱼ ≤ accuracy.
- *    Since f − L = (f − chordⱼ) + (chordⱼ − L) and chordⱼ − L is linear on the cell, this bounds
- *    |f − L| everywhere on [0, 1] (exactly for piecewise-quadratic f, with margin 2 for smooth f).
+ * 2. Greedy. A vertex need not lie on the curve: from the current vertex (a, ŷₐ), for each end
+ *    value f(x_b) + o with o in {0, ±0.35, ±0.7}·accuracy (0 at x = 1, so the end stays exact),
+ *    the farthest node b is found by galloping then binary search such that the chord L from
+ *    (a, ŷₐ) to (b, ŷ_b) — ŷ the printed, rounded outputs — satisfies on every cell j in [a, b)
+ *        max(|f(xⱼ) − L(xⱼ)|, |f(xⱼ₊₁) − L(xⱼ₊₁)|) + rⱼ ≤ accuracy,
+ *    and the farthest of those wins (ties to the smallest offset). Since f − L = (f − chordⱼ) +
+ *    (chordⱼ − L) and chordⱼ − L is linear on the cell, this bounds |f − L| everywhere on [0, 1]
+ *    (exactly for piecewise-quadratic f, with margin 2 for smooth f). An off-curve vertex that
+ *    leaves no way on is placed again on the curve, from where the next cell always fits.
+ *    Letting vertices leave the curve saves about a fifth of the points over interpolation.
  * 3. Print. Outputs with ⌈log₁₀(10/accuracy)⌉ decimals (rounding ≤ accuracy/20, included in the
  *    check above), a percentage only where the spec's fill-in (evenly spaced runs between known
  *    inputs, 0 and 100 % at the ends) would not give the same input.
  *
- * Greedy farthest reach is not proven minimal for this feasibility test (a sub-chord of a good
- * chord need not be good), but it is within a point or two of the minimum in practice and needs
- * far fewer points than uniform sampling at the same accuracy (see docs/presets.md).
+ * Greedy farthest reach is not proven minimal (a sub-chord of a good chord need not be good, and
+ * the offsets are a fixed menu), but it needs far fewer points than uniform sampling at the same
+ * accuracy (see docs/presets.md).
  */
 import type { EasingFunction } from '../src/easing/index';
 import { easingDerivative } from '../src/easing/index';
@@ -55,6 +60,8 @@ interface Grid {
 }
 
 const UNIT = BASE * 2 ** DEPTH;
+/** Vertex output offsets tried, in units of accuracy (0 first: ties keep the curve's value). */
+const OFFSETS = [0, -0.7, 0.7, -0.35, 0.35];
 
 function buildGrid(f: EasingFunction, df: EasingFunction, limit: number): Grid {
   const n: number[] = [];
@@ -164,11 +171,10 @@ export function toLinear(
   const round = (v: number) => Number(decimal(v, digits));
   const last = g.x.length - 1;
 
-  // Does the chord from node a to node b certify?
-  const fits = (a: number, b: number): boolean => {
+  // Does the chord from (node a, value ya) to (node b, value yb) certify?
+  const fits = (a: number, ya: number, b: number, yb: number): boolean => {
     const xa = g.x[a] ?? 0;
-    const ya = round(g.y[a] ?? Number.NaN);
-    const slope = (round(g.y[b] ?? Number.NaN) - ya) / ((g.x[b] ?? 1) - xa);
+    const slope = (yb - ya) / ((g.x[b] ?? 1) - xa);
     let prev = Math.abs((g.y[a] ?? Number.NaN) - ya);
     for (let j = a; j < b; j++) {
       const next = Math.abs((g.y[j + 1] ?? Number.NaN) - (ya + slope * ((g.x[j + 1] ?? 1) - xa)));
@@ -177,33 +183,63 @@ export function toLinear(
     }
     return true;
   };
-
-  const vertices = [0];
-  let a = 0;
-  while (a < last) {
-    if (!fits(a, a + 1)) return undefined;
+  // The farthest node reachable from (a, ya) with the end value f(b) + offset (galloping, then
+  // binary search); a if not even the next node is.
+  const reach = (a: number, ya: number, offset: number): number => {
+    const end = (b: number) => round((g.y[b] ?? Number.NaN) + (b === last ? 0 : offset));
+    if (!fits(a, ya, a + 1, end(a + 1))) return a;
     let good = a + 1;
     let step = 1;
     let bad = -1;
     while (bad < 0) {
       const b = Math.min(a + step * 2, last);
       if (b === good) break;
-      if (fits(a, b)) good = b;
+      if (fits(a, ya, b, end(b))) good = b;
       else bad = b;
       step *= 2;
     }
     while (bad > good + 1) {
       const mid = (good + bad) >> 1;
-      if (fits(a, mid)) good = mid;
+      if (fits(a, ya, mid, end(mid))) good = mid;
       else bad = mid;
     }
-    vertices.push(good);
+    return good;
+  };
+
+  const vertices = [0];
+  const values = [round(g.y[0] ?? Number.NaN)];
+  // Greedy: from the last vertex, the offset whose chord reaches farthest. If a vertex placed off
+  // the curve leaves no way on, it is placed again on the curve (offset 0), from where the next
+  // cell always fits if the easing certifies at all.
+  let retry = false;
+  while ((vertices[vertices.length - 1] ?? last) < last) {
+    const a = vertices[vertices.length - 1] ?? 0;
+    const ya = values[values.length - 1] ?? Number.NaN;
+    let bestB = a;
+    let bestY = Number.NaN;
+    for (const offset of retry ? [0] : OFFSETS) {
+      const b = reach(a, ya, offset * accuracy);
+      if (b > bestB) {
+        bestB = b;
+        bestY = round((g.y[b] ?? Number.NaN) + (b === last ? 0 : offset * accuracy));
+      }
+    }
+    retry = false;
+    if (bestB === a) {
+      const placed = vertices.length - 1;
+      if (placed === 0 || values[placed] === round(g.y[a] ?? Number.NaN)) return undefined;
+      vertices.pop();
+      values.pop();
+      retry = true;
+      continue;
+    }
+    vertices.push(bestB);
+    values.push(bestY);
     if (vertices.length > maxPoints) return undefined;
-    a = good;
   }
 
   const parts = vertices.map((v, i) => {
-    const out = decimal(g.y[v] ?? Number.NaN, digits);
+    const out = decimal(values[i] ?? Number.NaN, digits);
     const prev = vertices[i - 1];
     const next = vertices[i + 1];
     if (prev === undefined || next === undefined) return out; // 0 % and 100 % are the defaults

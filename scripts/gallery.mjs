@@ -85,7 +85,7 @@ for (const entry of presetCatalog) {
   const uniform = uniformCount(entry.easing, 0.001);
   greedyTotal += points;
   uniformTotal += uniform;
-  ratios.push(points / uniform);
+  ratios.push([points / uniform, entry.name]);
   const fit =
     entry.kind === 'cubic-bezier' ? undefined : fitCubicBezier(entry.easing, { accuracy: 0.01 });
   const css = [];
@@ -105,9 +105,11 @@ for (const entry of presetCatalog) {
     `| <img src="gallery/${entry.name}.svg" width="${SIZE}" height="${SIZE}" alt="${entry.name}"> | \`${entry.name}\` | ${formulaText.replaceAll('|', '\\|')} | ${css.join('<br>')} |`,
   );
 }
+ratios.sort((a, b) => a[0] - b[0]);
+const median = ratios[Math.floor(ratios.length / 2)];
 rows.push(
   '',
-  `Over the ${presetCatalog.length} presets, \`toLinear\` at accuracy 0.001 needs ${greedyTotal} points in all; uniform sampling at the same accuracy needs ${uniformTotal} (the circ family's vertical tangents alone need thousands). Per preset, the median ratio greedy/uniform is ${ratios.sort((a, b) => a - b)[Math.floor(ratios.length / 2)].toFixed(2)}; it is 1 only for the quad family, whose constant curvature makes uniform spacing optimal.`,
+  `Over the ${presetCatalog.length} presets, \`toLinear\` at accuracy 0.001 needs ${greedyTotal} points in all; uniform sampling at the same accuracy needs ${uniformTotal} (the circ family's vertical tangents alone need thousands). Per preset, the ratio greedy/uniform has median ${median[0].toFixed(2)} and ranges from ${ratios[0][0].toFixed(3)} (\`${ratios[0][1]}\`) to ${ratios[ratios.length - 1][0].toFixed(2)} (\`${ratios[ratios.length - 1][1]}\`).`,
 );
 
 const doc = `${root}docs/presets.md`;

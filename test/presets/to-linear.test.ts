@@ -62,8 +62,8 @@ describe('toLinear', () => {
       expect(points[points.length - 1]).toEqual({ input: 1, output: 1 });
       const { error, at: where } = maxDeviation(at, entry.easing, 100000, probes(points));
       if (!(error <= 0.001)) expect.fail(`${name}: error ${error} > 0.001 at x = ${where}`);
-      // A parabola's best polyline is uniform (constant curvature), hence ≤ here; the total is
-      // compared after all.
+      // Uniform spacing is near-optimal for a parabola (constant curvature), so per preset only
+      // ≤ is asserted; the total is compared after all.
       const uniform = uniformCount(entry.easing, 0.001);
       expect(
         points.length,
