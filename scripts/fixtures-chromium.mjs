@@ -135,7 +135,7 @@ const parseTexts = [...new Set([...parseStrings(rng, n(1500)), ...wptStrings])];
 const suspectTimings = [];
 for (let i = 0; i < n(400); i++) suspectTimings.push(randomSuspectTiming(rng));
 const timingCases = [];
-for (let i = 0; i < n(1800); i++) timingCases.push(randomTimingCase(rng));
+for (let i = 0; i < n(1700); i++) timingCases.push(randomTimingCase(rng));
 
 // --- run ------------------------------------------------------------------------------------
 const browser = await launch();

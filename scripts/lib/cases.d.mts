@@ -40,7 +40,8 @@ export interface TimingCaseTiming {
 export interface TimingCase {
   readonly timing: TimingCaseTiming;
   readonly playbackRate: number;
-  readonly times: number[];
+  /** Local times in ms; a final null means "no current time". */
+  readonly times: (number | null)[];
 }
 export function randomTimingCase(rng: Rng): TimingCase;
 /** A timing dictionary with suspect field values (NaN, strings, bad keywords). */

@@ -652,6 +652,7 @@ const TIMING_EASINGS = [
  * just before and just after every phase and iteration boundary. Times are integer multiples
  * of TIME_UNIT_MS (dyadic seconds); most are on the 1000/512 ms grid, and some sit 1 or 2
  * units (0.95 µs, 1.9 µs) from a boundary, inside and outside Chromium's 1 µs tolerance.
+ * One case in twenty ends with a `null` time: the animation is cancelled, so it has no current time.
  */
 export function randomTimingCase(rng) {
   const g = GRID_UNITS;
@@ -721,6 +722,8 @@ export function randomTimingCase(rng) {
   units.add(hi + rng.int(2, 2048) * g);
   for (let i = 0; i < 2; i++) units.add(lo + Math.round(rng.next() * (hi - lo + 4 * g)));
   const times = [...units].sort((a, b) => a - b).map((u) => (u * 1000) / 2 ** 20);
+  // Now and then a last sample with no current time (the animation cancelled): localTime null.
+  if (rng.chance(0.05)) times.push(null);
 
   const ms = (u) => (u * 1000) / 2 ** 20;
   return {

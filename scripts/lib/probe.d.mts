@@ -7,7 +7,7 @@ export interface ProbeResult {
 }
 /** One getComputedTiming() reading. */
 export interface TimingReading {
-  readonly time: number;
+  readonly time: number | null;
   readonly activeDuration: number;
   readonly endTime: number;
   readonly localTime: number | null;
@@ -24,7 +24,7 @@ export type ProbeCall =
   | readonly ['parse', string]
   | readonly ['validate', Record<string, unknown>]
   | readonly ['exactness', readonly number[], number]
-  | readonly ['timing', Record<string, unknown>, number, readonly number[]];
+  | readonly ['timing', Record<string, unknown>, number, readonly (number | null)[]];
 
 export function installProbe(durationMs: number): void;
 export function openProbePage(browser: Browser, durationMs: number): Promise<Page>;

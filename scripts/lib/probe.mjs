@@ -152,7 +152,9 @@ export function installProbe(durationMs) {
       a.playbackRate = playbackRate;
       const samples = [];
       for (const time of times) {
-        a.currentTime = time;
+        // null: cancel, which leaves the animation without a current time (always the last sample).
+        if (time === null) a.cancel();
+        else a.currentTime = time;
         const c = a.effect.getComputedTiming();
         samples.push({
           time,
