@@ -1,3 +1,4 @@
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import type { Spring } from '../../presets/spring';
 import { spring } from '../../presets/spring';
@@ -83,6 +84,31 @@ describe('spring', () => {
       const fd = (s.easing(x + h) - s.easing(x - h)) / (2 * h);
       expectClose(df(x), fd, 1e-6 * Math.max(1, Math.abs(fd)), `y'(${x})`);
     }
+  });
+
+  it('random springs (ζ from 0.1 to 4, any v₀) match RK4 within 1e-9 and settle at their duration', () => {
+    fc.assert(
+      fc.property(
+        fc.double({ min: 0.5, max: 5, noNaN: true }),
+        fc.double({ min: 10, max: 1000, noNaN: true }),
+        fc.double({ min: 0.1, max: 4, noNaN: true }),
+        fc.double({ min: -20, max: 20, noNaN: true }),
+        (mass, stiffness, zeta, velocity) => {
+          const damping = 2 * zeta * Math.sqrt(stiffness * mass);
+          const s = spring({ mass, stiffness, damping, velocity });
+          const steps = 1 << 16;
+          const T = s.duration / 1000;
+          const { ds } = integrate(s.naturalFrequency, s.dampingRatio, velocity, T, steps);
+          const end = 1 - (ds[steps] ?? Number.NaN);
+          for (let i = 0; i <= steps; i += 1024) {
+            const expected = (1 - (ds[i] ?? Number.NaN)) / end;
+            expectClose(s.easing(i / steps), expected, 1e-9, `x=${i / steps}`);
+          }
+          expectClose(Math.abs(ds[steps] ?? Number.NaN), 0.001, 1e-9, '|d(T)|');
+        },
+      ),
+      { numRuns: 25, seed: 7 },
+    );
   });
 
   it('regimes, ratios and the perceptual mapping (Apple: k = (2π/duration)², ζ = 1 − bounce)', () => {
