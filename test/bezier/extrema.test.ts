@@ -35,7 +35,9 @@ describe('bezierExtrema', () => {
     expect(e.x).toEqual([]);
     const r = [(1 - Math.sqrt(0.2)) / 2, (1 + Math.sqrt(0.2)) / 2];
     expect(e.y.length).toBe(2);
-    e.y.forEach((t, i) => expect(Math.abs(t - r[i])).toBeLessThanOrEqual(1e-15));
+    e.y.forEach((t, i) => {
+      expect(Math.abs(t - r[i])).toBeLessThanOrEqual(1e-15);
+    });
     expect(e.values).toEqual(e.y);
   });
 

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { bezierLength } from '../../src/bezier/length';
+import type { Point } from '../../src/bezier/types';
 import { collapsed, cusp, gentleS, hairpin, quarter, turn3d } from './curves';
 import { reference, toVecs } from './reference';
 
@@ -49,7 +50,7 @@ describe('bezierLength', () => {
     for (const c of [gentleS, hairpin, cusp, collapsed, quarter, turn3d]) {
       const ref = reference(toVecs(c)).L;
       for (const accuracy of accuracies) {
-        const L = bezierLength(c, { accuracy });
+        const L = bezierLength<Point>(c, { accuracy });
         const err = Math.abs(L - ref);
         expect(err, `length ${L} vs ${ref}, err ${err}, accuracy ${accuracy}`).toBeLessThanOrEqual(
           accuracy * ref,

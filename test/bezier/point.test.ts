@@ -85,7 +85,7 @@ describe('bezierPoint', () => {
     fc.assert(
       fc.property(fc.array(pt2, { minLength: 1, maxLength: 9 }), unitT, (pts, t) => {
         const p = bezierPoint(pts, t);
-        expect(p.z).toBeUndefined();
+        expect('z' in p).toBe(false);
         const r = refPoint(toVecs(pts), t);
         expect(Math.abs(p.x - r[0]) + Math.abs(p.y - r[1])).toBeLessThanOrEqual(2e-9);
       }),

@@ -56,9 +56,9 @@ describe('bernsteinRoots', () => {
           fc.pre(sorted.every((r, i) => i === 0 || r - sorted[i - 1] > 1e-3));
           const found = bernsteinRoots(fromRoots([...inside, ...outside]));
           expect(found.length).toBe(sorted.length);
-          found.forEach((r, i) =>
-            expect(Math.abs(r - sorted[i]), `root ${r} vs ${sorted[i]}`).toBeLessThanOrEqual(1e-9),
-          );
+          found.forEach((r, i) => {
+            expect(Math.abs(r - sorted[i]), `root ${r} vs ${sorted[i]}`).toBeLessThanOrEqual(1e-9);
+          });
         },
       ),
     );

@@ -90,8 +90,12 @@ describe('bezierSubsegment', () => {
     const [l, r] = bezierSplit(gentleS, 0.3);
     const a = bezierSubsegment(gentleS, 0, 0.3);
     const b = bezierSubsegment(gentleS, 0.3, 1);
-    a.forEach((p, i) => expect(Math.hypot(p.x - l[i].x, p.y - l[i].y)).toBeLessThanOrEqual(1e-12));
-    b.forEach((p, i) => expect(Math.hypot(p.x - r[i].x, p.y - r[i].y)).toBeLessThanOrEqual(1e-12));
+    a.forEach((p, i) => {
+      expect(Math.hypot(p.x - l[i].x, p.y - l[i].y)).toBeLessThanOrEqual(1e-12);
+    });
+    b.forEach((p, i) => {
+      expect(Math.hypot(p.x - r[i].x, p.y - r[i].y)).toBeLessThanOrEqual(1e-12);
+    });
   });
 });
 
