@@ -29,12 +29,18 @@ export const PERCENT: CssType = [0, 0, 0, 0, 0, 1];
 const ANGLE: CssType = [0, 1, 0, 0, 0, 0];
 const MAX_DEPTH = 100;
 
+/** CSS pixels per centimetre; mm, Q and dpcm derive from it the way Blink's constants do. */
+const PX_PER_CM = 96 / 2.54;
+/** Degrees per radian and radians per degree, as the factors Blink's conversions multiply by. */
+const DEG_PER_RAD = 180 / Math.PI;
+const RAD_PER_DEG = Math.PI / 180;
+
 /** Canonical factor and base type of each supported unit (canonical: px, deg, s, Hz, dppx). */
 const UNITS: Readonly<Record<string, readonly [number, number]>> = {
   px: [1, 0],
-  cm: [96 / 2.54, 0],
-  mm: [96 / 25.4, 0],
-  q: [96 / 101.6, 0],
+  cm: [PX_PER_CM, 0],
+  mm: [PX_PER_CM / 10, 0],
+  q: [PX_PER_CM / 40, 0],
   in: [96, 0],
   pt: [96 / 72, 0],
   pc: [16, 0],
@@ -42,7 +48,7 @@ const UNITS: Readonly<Record<string, readonly [number, number]>> = {
   rem: [16, 0],
   deg: [1, 1],
   grad: [0.9, 1],
-  rad: [180 / Math.PI, 1],
+  rad: [DEG_PER_RAD, 1],
   turn: [360, 1],
   s: [1, 2],
   ms: [0.001, 2],
@@ -51,7 +57,7 @@ const UNITS: Readonly<Record<string, readonly [number, number]>> = {
   dppx: [1, 4],
   x: [1, 4],
   dpi: [1 / 96, 4],
-  dpcm: [2.54 / 96, 4],
+  dpcm: [1 / PX_PER_CM, 4],
 };
 const DOCUMENT_UNITS = /^(r?(ex|ch|cap|ic|lh)|[sld]?(vw|vh|vi|vb|vmin|vmax)|cq(w|h|i|b|min|max))$/;
 
@@ -299,7 +305,52 @@ function mod(a: number, b: number): number {
   return r !== 0 && r < 0 !== b < 0 ? r + b : r;
 }
 
-const DEG = Math.PI / 180;
+/**
+ * sin and cos of an angle in degrees with the range reduction Blink uses (`gfx::SinCosDegrees`):
+ * multiples of 45° come from a table (so sin(180deg) is exactly 0), everything else is reduced
+ * to [0°, 45°] before calling Math.sin/Math.cos, which keeps large and round angles exact.
+ */
+function sinCosDegrees(degrees: number): [number, number] {
+  if (!(degrees > -9e7 && degrees < 9e7)) {
+    const r = (degrees % 360) * RAD_PER_DEG;
+    return [Math.sin(r), Math.cos(r)];
+  }
+  const eighths = degrees / 45;
+  let octant = Math.trunc(eighths);
+  const h = Math.SQRT2 / 2;
+  if (octant === eighths) {
+    const table: [number, number][] = [
+      [0, 1],
+      [h, h],
+      [1, 0],
+      [h, -h],
+      [0, -1],
+      [-h, -h],
+      [-1, 0],
+      [-h, h],
+    ];
+    return table[octant & 7] as [number, number];
+  }
+  if (degrees < 0) octant -= 1;
+  let d = degrees - octant * 45;
+  if (octant & 1) d = 45 - d;
+  const r = d * RAD_PER_DEG;
+  let sin = Math.sin(r);
+  let cos = Math.cos(r);
+  if ((octant + 1) & 2) [sin, cos] = [cos, sin];
+  if (octant & 4) sin = -sin;
+  if ((octant + 2) & 4) cos = -cos;
+  return [sin, cos];
+}
+
+/** tan of an angle in degrees: exact at multiples of 45°, else reduced modulo 180°. */
+function tanDegrees(degrees: number): number {
+  const eighths = degrees / 45;
+  if (Number.isInteger(eighths)) {
+    return [0, 1, Number.POSITIVE_INFINITY, -1][((eighths % 4) + 4) % 4] as number;
+  }
+  return Math.tan((degrees % 180) * RAD_PER_DEG);
+}
 
 function mathFunction(c: Cursor, rawName: string, at: number): Typed {
   const name = asciiLower(rawName);
@@ -387,7 +438,7 @@ function mathFunction(c: Cursor, rawName: string, at: number): Typed {
         break;
       case 'atan2':
         requireSame(c, name, typed, at);
-        result = { value: Math.atan2(a0, a1) / DEG, type: ANGLE, font };
+        result = { value: Math.atan2(a0, a1) * DEG_PER_RAD, type: ANGLE, font };
         break;
       case 'sin':
       case 'cos':
@@ -395,10 +446,9 @@ function mathFunction(c: Cursor, rawName: string, at: number): Typed {
         const isAngle = sameType(first, ANGLE);
         if (!isAngle && !sameType(first, NUMBER))
           c.fail(`${name}() takes a number or an angle`, at);
-        const rad = isAngle ? a0 * DEG : a0;
-        result = number(
-          name === 'sin' ? Math.sin(rad) : name === 'cos' ? Math.cos(rad) : Math.tan(rad),
-        );
+        const degrees = isAngle ? a0 : a0 * DEG_PER_RAD;
+        const [sin, cos] = sinCosDegrees(degrees);
+        result = number(name === 'sin' ? sin : name === 'cos' ? cos : tanDegrees(degrees));
         break;
       }
       case 'asin':
@@ -406,7 +456,7 @@ function mathFunction(c: Cursor, rawName: string, at: number): Typed {
       case 'atan': {
         requireNumbers(c, name, typed, at);
         const r = name === 'asin' ? Math.asin(a0) : name === 'acos' ? Math.acos(a0) : Math.atan(a0);
-        result = { value: r / DEG, type: ANGLE, font };
+        result = { value: r * DEG_PER_RAD, type: ANGLE, font };
         break;
       }
       default: {

@@ -21,6 +21,26 @@ const probe = JSON.parse(
 const KNOWN_GAPS =
   /\d(ex|ch|lh|cap|ic|rlh|rex|vw|vh|svw|dvh|vmin|cqw)\b|1px \/ 1%|1% \/ 1px|100 \* 1px \/ 1%/;
 
+/**
+ * Trigonometric and other transcendental functions go through Math.sin etc. instead of the C
+ * library Chromium links; the argument reduction is Blink's, but a result may still differ from
+ * Chrome's in the last bits (tan(252deg): 12 ulps).
+ */
+const TRANSCENDENTAL = /\b(sin|cos|tan|asin|acos|atan|atan2|exp|log|pow|sqrt|hypot)\(/i;
+
+/** The same text with every number equal to within 64 units in the last place (1.4e-14 relative). */
+function closeNumbers(a: string, b: string): boolean {
+  const pattern = /-?\d+(\.\d+)?(e[+-]?\d+)?/gi;
+  const na = a.match(pattern) ?? [];
+  const nb = b.match(pattern) ?? [];
+  if (a.replace(pattern, '#') !== b.replace(pattern, '#') || na.length !== nb.length) return false;
+  return na.every((x, k) => {
+    const u = Number(x);
+    const v = Number(nb[k]);
+    return Math.abs(u - v) <= 64 * Number.EPSILON * Math.max(Math.abs(u), Math.abs(v));
+  });
+}
+
 describe(`parseEasing against Chromium (${probe.chromium})`, () => {
   it('accepts and serializes every probed string as Chromium does', () => {
     const mismatches: string[] = [];
@@ -30,11 +50,19 @@ describe(`parseEasing against Chromium (${probe.chromium})`, () => {
       checked++;
       const easing = tryParseEasing(text);
       const ours = easing === undefined ? null : serializeEasing(easing);
-      if (ours !== serialized)
-        mismatches.push(`${JSON.stringify(text)}: ours ${ours}, Chromium ${serialized}`);
+      if (ours === serialized) continue;
+      if (
+        ours !== null &&
+        serialized !== null &&
+        TRANSCENDENTAL.test(text) &&
+        closeNumbers(ours, serialized)
+      ) {
+        continue;
+      }
+      mismatches.push(`${JSON.stringify(text)}: ours ${ours}, Chromium ${serialized}`);
     }
     expect(mismatches).toEqual([]);
-    expect(checked).toBeGreaterThan(400);
+    expect(checked).toBeGreaterThan(1300);
   });
 
   it('rejects the known gaps and the inputs that crash Chromium’s renderer', () => {
