@@ -47,4 +47,3 @@ export function randomTimingCase(rng: Rng): TimingCase;
 /** A timing dictionary with suspect field values (NaN, strings, bad keywords). */
 export function randomSuspectTiming(rng: Rng): Record<string, unknown>;
 export function encodeInfinities(value: unknown): unknown;
-export function reviveInfinities(value: unknown): unknown;

@@ -721,11 +721,11 @@ export function randomTimingCase(rng) {
   units.add(lo - rng.int(2, 2048) * g);
   units.add(hi + rng.int(2, 2048) * g);
   for (let i = 0; i < 2; i++) units.add(lo + Math.round(rng.next() * (hi - lo + 4 * g)));
-  const times = [...units].sort((a, b) => a - b).map((u) => (u * 1000) / 2 ** 20);
+  const ms = (u) => u * TIME_UNIT_MS;
+  const times = [...units].sort((a, b) => a - b).map(ms);
   // Now and then a last sample with no current time (the animation cancelled): localTime null.
   if (rng.chance(0.05)) times.push(null);
 
-  const ms = (u) => (u * 1000) / 2 ** 20;
   return {
     timing: {
       delay: ms(delayU),
@@ -793,19 +793,6 @@ export function encodeInfinities(value) {
   if (value && typeof value === 'object') {
     const out = {};
     for (const [k, v] of Object.entries(value)) out[k] = encodeInfinities(v);
-    return out;
-  }
-  return value;
-}
-
-/** Inverse of encodeInfinities: turns "Infinity" / "-Infinity" strings back into numbers. */
-export function reviveInfinities(value) {
-  if (value === 'Infinity') return Infinity;
-  if (value === '-Infinity') return -Infinity;
-  if (Array.isArray(value)) return value.map(reviveInfinities);
-  if (value && typeof value === 'object') {
-    const out = {};
-    for (const [k, v] of Object.entries(value)) out[k] = reviveInfinities(v);
     return out;
   }
   return value;
