@@ -146,6 +146,7 @@ log(
 const page = await openProbePage(browser, PROBE_DURATION_MS);
 
 const checks = {
+  clampedToMax: 0,
   inputMismatch: 0,
   inputs: 0,
   mismatchExamples: [],
@@ -202,7 +203,7 @@ for (let i = 0; i < jobs.length; i += BATCH) {
   });
 }
 log(
-  `easing outputs: ${samples.length} samples; ${checks.inputMismatch} of ${checks.inputs} inputs landed off the requested value (kept as measured)`,
+  `easing outputs: ${samples.length} samples (${checks.clampedToMax} infinite custom-property outputs left out); ${checks.inputMismatch} of ${checks.inputs} inputs landed off the requested value (kept as measured)`,
 );
 
 // Cross-checks recorded in `method`: the two before-flag routes agree, and the custom-property
