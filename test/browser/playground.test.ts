@@ -1,0 +1,214 @@
+/**
+ * The playground in real Chromium: the page is built with Vite's JS API into a temporary
+ * directory (playground/serve.mjs) and served on 127.0.0.1; each test drives it through its
+ * `data-testid`s the way a user would (mouse, keyboard, typing).
+ */
+import type { Browser, Page } from 'playwright-core';
+import { afterAll, beforeAll, expect, it } from 'vitest';
+import { buildAndServe, type ServedPlayground } from '../../playground/serve.mjs';
+import { describeBrowser, launchChromium } from './chromium';
+
+const id = (name: string) => `[data-testid="${name}"]`;
+
+/** A seeded generator (mulberry32), so the scrubbed times are the same on every run. */
+function prng(seed: number): () => number {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+describeBrowser('playground', () => {
+  let browser: Browser;
+  let served: ServedPlayground;
+  let page: Page;
+  /** Every console error or warning and every uncaught page error, for the whole session. */
+  const problems: string[] = [];
+
+  beforeAll(async () => {
+    [served, browser] = await Promise.all([buildAndServe(), launchChromium()]);
+    page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
+    page.on('console', (message) => {
+      if (message.type() === 'error' || message.type() === 'warning') {
+        problems.push(`${message.type()}: ${message.text()}`);
+      }
+    });
+    page.on('pageerror', (error) => problems.push(`pageerror: ${error.message}`));
+    await page.goto(served.url);
+    await page.waitForSelector(id('css-text'));
+  });
+
+  afterAll(async () => {
+    await browser?.close();
+    await served?.close();
+  });
+
+  const text = (name: string) => page.locator(id(name)).textContent();
+  const paste = async (value: string) => {
+    await page.locator(id('easing-input')).fill(value);
+  };
+  /** Holds the preview at fraction x of its duration; returns both boxes' translations (px). */
+  const scrubTo = (x: number) =>
+    page.evaluate(
+      ({ x, scrubSel, oursSel, cssSel }) => {
+        const scrub = document.querySelector<HTMLInputElement>(scrubSel);
+        if (!scrub) throw new Error('no scrubber');
+        scrub.value = String(x);
+        scrub.dispatchEvent(new Event('input', { bubbles: true }));
+        const tx = (sel: string) => {
+          const el = document.querySelector(sel);
+          if (!el) throw new Error(`no ${sel}`);
+          return new DOMMatrixReadOnly(getComputedStyle(el).transform).m41;
+        };
+        return { ours: tx(oursSel), css: tx(cssSel), value: scrub.valueAsNumber };
+      },
+      {
+        x,
+        scrubSel: id('preview-scrub'),
+        oursSel: id('preview-casteljau'),
+        cssSel: id('preview-css'),
+      },
+    );
+
+  it('loads with the default easing and no console errors or warnings', async () => {
+    expect(await text('css-text')).toBe('ease-in-out');
+    expect(await page.locator(id('editor-curve')).getAttribute('d')).toMatch(/^M.+C/);
+    expect(problems).toEqual([]);
+  });
+
+  it('dragging a handle changes the CSS text and the drawn curve', async () => {
+    await paste('cubic-bezier(0.25, 0.25, 0.75, 0.75)');
+    expect(await text('css-text')).toBe('cubic-bezier(0.25, 0.25, 0.75, 0.75)');
+    const curve = page.locator(id('editor-curve'));
+    const before = await curve.getAttribute('d');
+    const box = await page.locator(id('handle-1')).boundingBox();
+    if (!box) throw new Error('handle 1 is not visible');
+    const cx = box.x + box.width / 2;
+    const cy = box.y + box.height / 2;
+    await page.mouse.move(cx, cy);
+    await page.mouse.down();
+    for (let i = 1; i <= 5; i++) await page.mouse.move(cx + 8 * i, cy - 30 * i);
+    await page.mouse.up();
+    const css = await text('css-text');
+    const m = /^cubic-bezier\(([^)]*)\)$/.exec(css);
+    expect(m, css).not.toBeNull();
+    const [x1, y1, x2, y2] = (m?.[1] ?? '').split(',').map(Number);
+    // Moved right and up (y grows upwards on the graph); the other handle stayed.
+    expect(x1).toBeGreaterThan(0.3);
+    expect(y1).toBeGreaterThan(0.6);
+    expect([x2, y2]).toEqual([0.75, 0.75]);
+    expect(await page.locator(id('x1')).inputValue()).toBe(String(x1));
+    expect(await curve.getAttribute('d')).not.toBe(before);
+  });
+
+  it('drags y past 1 (overshoot) while x stays in [0, 1]', async () => {
+    await paste('cubic-bezier(0.5, 0.5, 0.5, 0.5)');
+    const box = await page.locator(id('handle-2')).boundingBox();
+    if (!box) throw new Error('handle 2 is not visible');
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.mouse.down();
+    await page.mouse.move(box.x + 2000, box.y - 400, { steps: 4 });
+    await page.mouse.up();
+    const [, , x2, y2] = (/\(([^)]*)\)/.exec(await text('css-text'))?.[1] ?? '')
+      .split(',')
+      .map(Number);
+    expect(x2).toBe(1);
+    expect(y2).toBeGreaterThan(1);
+  });
+
+  it('moves a handle with the arrow keys, by 0.01 and by 0.001 under Shift', async () => {
+    await paste('cubic-bezier(0.3, 0.2, 0.6, 0.9)');
+    await page.locator(id('handle-2')).focus();
+    await page.keyboard.press('ArrowUp');
+    expect(await text('css-text')).toBe('cubic-bezier(0.3, 0.2, 0.6, 0.91)');
+    await page.keyboard.press('Shift+ArrowLeft');
+    expect(await text('css-text')).toBe('cubic-bezier(0.3, 0.2, 0.599, 0.91)');
+    await page.locator(id('handle-1')).focus();
+    await page.keyboard.press('ArrowDown');
+    expect(await text('css-text')).toBe('cubic-bezier(0.3, 0.19, 0.599, 0.91)');
+  });
+
+  it('loads a pasted ease-in-out into the handles, and shows the parser message for bad text', async () => {
+    await paste('ease-in-out');
+    expect(await text('css-text')).toBe('ease-in-out');
+    const handles = await Promise.all(
+      ['x1', 'y1', 'x2', 'y2'].map((n) => page.locator(id(n)).inputValue()),
+    );
+    expect(handles).toEqual(['0.42', '0', '0.58', '1']);
+    expect(await text('easing-error')).toBe('');
+
+    await paste('steps(2, middle)');
+    expect(await text('easing-error')).toBe(
+      'parseEasing: expected a <step-position> at position 9 in "steps(2, middle)"',
+    );
+    expect(await page.locator(id('easing-input')).getAttribute('aria-invalid')).toBe('true');
+    expect(await text('css-text')).toBe('ease-in-out'); // the last good easing stays
+
+    await paste('steps(4, jump-both)');
+    expect(await text('easing-error')).toBe('');
+    expect(await text('css-text')).toBe('steps(4, jump-both)');
+    // Not a cubic-bezier: drawn by sampling, handles hidden.
+    expect(await page.locator(id('handle-1')).isVisible()).toBe(false);
+    expect(await page.locator(id('editor-curve')).getAttribute('d')).not.toMatch(/C/);
+  });
+
+  for (const easing of [
+    'ease-in-out',
+    'cubic-bezier(0.68, -0.6, 0.32, 1.6)',
+    'steps(5, jump-none)',
+    'linear(0, 0.25 30%, 1.1 70%, 1)',
+  ]) {
+    it(`holds both preview boxes within 0.5 px at 20 scrubbed times: ${easing}`, async () => {
+      await paste(easing);
+      expect(await text('easing-error')).toBe('');
+      const random = prng(7);
+      const rows: string[] = [];
+      let spread = 0;
+      for (let i = 0; i < 20; i++) {
+        const x = i === 0 ? 0 : i === 19 ? 1 : Math.round(random() * 1e4) / 1e4;
+        const { ours, css, value } = await scrubTo(x);
+        expect(value).toBe(x);
+        spread = Math.max(spread, Math.abs(ours));
+        const diff = Math.abs(ours - css);
+        if (diff > 0.5) rows.push(`x=${x}: casteljau ${ours}px, CSS ${css}px, |Δ| ${diff} > 0.5`);
+      }
+      expect(rows).toEqual([]);
+      expect(spread).toBeGreaterThan(100); // the boxes really moved
+    });
+  }
+
+  it('plays both boxes to the end', async () => {
+    await paste('ease-out');
+    await page.locator(id('preview-duration')).fill('300');
+    await page.locator(id('preview-duration')).dispatchEvent('change');
+    await scrubTo(0);
+    await page.locator(id('preview-play')).click();
+    await page.waitForFunction(
+      (sel) => document.querySelector(sel)?.textContent === 'Play',
+      id('preview-play'),
+      {
+        timeout: 5000,
+      },
+    );
+    const { ours, css } = await page
+      .evaluate(
+        ([a, b]) =>
+          [a, b].map((sel) => {
+            const el = document.querySelector(sel);
+            return el ? new DOMMatrixReadOnly(getComputedStyle(el).transform).m41 : Number.NaN;
+          }),
+        [id('preview-casteljau'), id('preview-css')],
+      )
+      .then(([o, c]) => ({ ours: o, css: c }));
+    expect(ours).toBe(300);
+    expect(css).toBe(300);
+  });
+
+  it('has logged no console error or warning', () => {
+    expect(problems).toEqual([]);
+  });
+});
