@@ -36,29 +36,39 @@ const DEG_PER_RAD = 180 / Math.PI;
 const RAD_PER_DEG = Math.PI / 180;
 
 /** Canonical factor and base type of each supported unit (canonical: px, deg, s, Hz, dppx). */
-const UNITS: Readonly<Record<string, readonly [number, number]>> = {
-  px: [1, 0],
-  cm: [PX_PER_CM, 0],
-  mm: [PX_PER_CM / 10, 0],
-  q: [PX_PER_CM / 40, 0],
-  in: [96, 0],
-  pt: [96 / 72, 0],
-  pc: [16, 0],
-  em: [16, 0],
-  rem: [16, 0],
-  deg: [1, 1],
-  grad: [0.9, 1],
-  rad: [DEG_PER_RAD, 1],
-  turn: [360, 1],
-  s: [1, 2],
-  ms: [0.001, 2],
-  hz: [1, 3],
-  khz: [1000, 3],
-  dppx: [1, 4],
-  x: [1, 4],
-  dpi: [1 / 96, 4],
-  dpcm: [1 / PX_PER_CM, 4],
-};
+const UNITS = new Map<string, readonly [number, number]>(
+  Object.entries({
+    px: [1, 0],
+    cm: [PX_PER_CM, 0],
+    mm: [PX_PER_CM / 10, 0],
+    q: [PX_PER_CM / 40, 0],
+    in: [96, 0],
+    pt: [96 / 72, 0],
+    pc: [16, 0],
+    em: [16, 0],
+    rem: [16, 0],
+    deg: [1, 1],
+    grad: [0.9, 1],
+    rad: [DEG_PER_RAD, 1],
+    turn: [360, 1],
+    s: [1, 2],
+    ms: [0.001, 2],
+    hz: [1, 3],
+    khz: [1000, 3],
+    dppx: [1, 4],
+    x: [1, 4],
+    dpi: [1 / 96, 4],
+    dpcm: [1 / PX_PER_CM, 4],
+  }),
+);
+/** The math constants (CSS Values 4 §10.7.1), matched ASCII case-insensitively. */
+const CONSTANTS = new Map<string, number>([
+  ['e', Math.E],
+  ['pi', Math.PI],
+  ['infinity', Number.POSITIVE_INFINITY],
+  ['-infinity', Number.NEGATIVE_INFINITY],
+  ['nan', Number.NaN],
+]);
 const DOCUMENT_UNITS = /^(r?(ex|ch|cap|ic|lh)|[sld]?(vw|vh|vi|vb|vmin|vmax)|cq(w|h|i|b|min|max))$/;
 
 export const MATH_FUNCTIONS = new Set([
@@ -134,7 +144,7 @@ function leaf(c: Cursor): Typed {
       c.i++;
       return { value: t.value, type: PERCENT, font: false };
     case 'dimension': {
-      const unit = UNITS[t.unit];
+      const unit = UNITS.get(t.unit);
       if (unit === undefined) {
         if (DOCUMENT_UNITS.test(t.unit)) {
           c.fail(`the unit "${t.unit}" depends on the page's fonts or viewport`, t.start);
@@ -146,15 +156,7 @@ function leaf(c: Cursor): Typed {
       return { value: t.value * unit[0], type, font: t.unit === 'em' || t.unit === 'rem' };
     }
     case 'ident': {
-      const name = asciiLower(t.value);
-      const constants: Record<string, number> = {
-        e: Math.E,
-        pi: Math.PI,
-        infinity: Number.POSITIVE_INFINITY,
-        '-infinity': Number.NEGATIVE_INFINITY,
-        nan: Number.NaN,
-      };
-      const value = constants[name];
+      const value = CONSTANTS.get(asciiLower(t.value));
       if (value === undefined) c.fail(`unexpected "${t.value}" in a math expression`, t.start);
       c.i++;
       return { value, type: NUMBER, font: false };

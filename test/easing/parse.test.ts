@@ -140,6 +140,20 @@ describe('parseEasing', () => {
     expect(() => parseEasing(`steps(${'calc('.repeat(200)}1`)).toThrow(/nest deeper than 100/);
   });
 
+  it('does not mistake Object.prototype keys for units, constants or names', () => {
+    for (const text of [
+      'steps(calc(1constructor))',
+      'steps(calc(constructor))',
+      'steps(calc(__proto__ * 2))',
+      'steps(toString(1))',
+      'steps(2, constructor)',
+      'hasOwnProperty',
+      'linear(0, valueOf(1))',
+    ]) {
+      expect(() => parseEasing(text), text).toThrow(SyntaxError);
+    }
+  });
+
   it('positions survive CRLF preprocessing', () => {
     expect(() => parseEasing('\r\n\r\nbad')).toThrow(/at position 4 in/);
   });
