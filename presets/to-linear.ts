@@ -173,12 +173,12 @@ export function toLinear(
 
   // Does the chord from (node a, value ya) to (node b, value yb) certify?
   const fits = (a: number, ya: number, b: number, yb: number): boolean => {
-    const xa = g.x[a] ?? 0;
-    const slope = (yb - ya) / ((g.x[b] ?? 1) - xa);
-    let prev = Math.abs((g.y[a] ?? Number.NaN) - ya);
+    const xa = g.x[a];
+    const slope = (yb - ya) / (g.x[b] - xa);
+    let prev = Math.abs(g.y[a] - ya);
     for (let j = a; j < b; j++) {
-      const next = Math.abs((g.y[j + 1] ?? Number.NaN) - (ya + slope * ((g.x[j + 1] ?? 1) - xa)));
-      if (!(Math.max(prev, next) + (g.r[j] ?? Number.NaN) <= accuracy)) return false;
+      const next = Math.abs(g.y[j + 1] - (ya + slope * (g.x[j + 1] - xa)));
+      if (!(Math.max(prev, next) + g.r[j] <= accuracy)) return false;
       prev = next;
     }
     return true;
@@ -186,7 +186,7 @@ export function toLinear(
   // The farthest node reachable from (a, ya) with the end value f(b) + offset (galloping, then
   // binary search); a if not even the next node is.
   const reach = (a: number, ya: number, offset: number): number => {
-    const end = (b: number) => round((g.y[b] ?? Number.NaN) + (b === last ? 0 : offset));
+    const end = (b: number) => round(g.y[b] + (b === last ? 0 : offset));
     if (!fits(a, ya, a + 1, end(a + 1))) return a;
     let good = a + 1;
     let step = 1;
@@ -207,27 +207,27 @@ export function toLinear(
   };
 
   const vertices = [0];
-  const values = [round(g.y[0] ?? Number.NaN)];
+  const values = [round(g.y[0])];
   // Greedy: from the last vertex, the offset whose chord reaches farthest. If a vertex placed off
   // the curve leaves no way on, it is placed again on the curve (offset 0), from where the next
   // cell always fits if the easing certifies at all.
   let retry = false;
-  while ((vertices[vertices.length - 1] ?? last) < last) {
-    const a = vertices[vertices.length - 1] ?? 0;
-    const ya = values[values.length - 1] ?? Number.NaN;
+  while (vertices[vertices.length - 1] < last) {
+    const a = vertices[vertices.length - 1];
+    const ya = values[values.length - 1];
     let bestB = a;
     let bestY = Number.NaN;
     for (const offset of retry ? [0] : OFFSETS) {
       const b = reach(a, ya, offset * accuracy);
       if (b > bestB) {
         bestB = b;
-        bestY = round((g.y[b] ?? Number.NaN) + (b === last ? 0 : offset * accuracy));
+        bestY = round(g.y[b] + (b === last ? 0 : offset * accuracy));
       }
     }
     retry = false;
     if (bestB === a) {
       const placed = vertices.length - 1;
-      if (placed === 0 || values[placed] === round(g.y[a] ?? Number.NaN)) return undefined;
+      if (placed === 0 || values[placed] === round(g.y[a])) return undefined;
       vertices.pop();
       values.pop();
       retry = true;
@@ -239,12 +239,12 @@ export function toLinear(
   }
 
   const parts = vertices.map((v, i) => {
-    const out = decimal(values[i] ?? Number.NaN, digits);
+    const out = decimal(values[i], digits);
     const prev = vertices[i - 1];
     const next = vertices[i + 1];
     if (prev === undefined || next === undefined) return out; // 0 % and 100 % are the defaults
-    const k = g.n[v] ?? 0;
-    if (k - (g.n[prev] ?? 0) === (g.n[next] ?? 0) - k) return out; // the fill-in spaces it evenly
+    const k = g.n[v];
+    if (k - g.n[prev] === g.n[next] - k) return out; // the fill-in spaces it evenly
     return `${out} ${percent(k)}%`;
   });
   return `linear(${parts.join(', ')})`;

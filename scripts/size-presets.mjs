@@ -24,7 +24,8 @@ const budgets = [
     2000,
   ],
   ['spring', `export { spring } from '${from}';`, 1500],
-  ['toLinear', `export { toLinear } from '${from}';`, 1500],
+  // toLinear's own code is ~1.5 kB; easingDerivative (which it uses) now pulls in cubicBezier.
+  ['toLinear (+ easingDerivative)', `export { toLinear } from '${from}';`, null],
   ['fitCubicBezier (+ cubicBezier)', `export { fitCubicBezier } from '${from}';`, null],
   ['easeInSine (+ cubicBezier)', `export { easeInSine } from '${from}';`, null],
   ['presetCatalog (everything)', `export { presetCatalog } from '${from}';`, null],

@@ -19,8 +19,9 @@ describe('catalog', () => {
     const s = presets.spring();
     expect(findPreset('spring')?.duration).toBe(s.duration);
     expect(findPreset('spring')?.easing(0.3)).toBe(s.easing(0.3));
-    // Every preset carries its exact derivative.
-    for (const entry of presetCatalog) {
+    // Every formula preset and the spring carry their exact derivative (the stand-ins are
+    // cubicBezier's, whose derivative the easing engine supplies).
+    for (const entry of presetCatalog.filter((e) => e.kind !== 'cubic-bezier')) {
       expect(registeredDerivative(entry.easing), `${entry.name}'`).toBeTypeOf('function');
     }
     const names = presetCatalog.map((e) => e.name);
