@@ -12,7 +12,7 @@ const pt2 = fc.record({ x: coord, y: coord });
 const pt3 = fc.record({ x: coord, y: coord, z: coord });
 
 /** Dense brute force: 4000 samples, then golden-section refinement around the best 3. */
-function brute(P: readonly number[][], q: readonly number[]): number {
+function brute(P: readonly (readonly number[])[], q: readonly number[]): number {
   const d2 = (t: number) => refPoint(P, t).reduce((s, v, k) => s + (v - q[k]) ** 2, 0);
   const N = 4000;
   const samples = [...Array(N + 1).keys()].map((k) => ({ t: k / N, d: d2(k / N) }));
