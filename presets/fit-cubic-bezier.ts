@@ -5,10 +5,10 @@
  * Method: Nelder–Mead on (x1, y1, x2, y2), with x1 and x2 mapped through x = (1 + sin u)/2 so the
  * search is unconstrained while the CSS constraint x ∈ [0, 1] always holds; the objective is the
  * largest error at 129 sample points. Starts: the Hermite guess from the end slopes
- * (x1, y1) = (⅓, f′(0)/3), (x2, y2) = (⅔, 1 − f′(1)/3) and the five CSS keyword curves; the best
- * two are polished. The winner is rounded to 3 decimals and its error re-measured at 20 001
- * points (plus a golden-section refinement around the worst one), so the `maxError` reported is
- * that of the printed CSS.
+ * (x1, y1) = (⅓, f′(0)/3), (x2, y2) = (⅔, 1 − f′(1)/3) (slopes capped at ±30), the four CSS
+ * keyword curves and (0.5, 0, 0.5, 1); the best two are polished. The winner is rounded to
+ * 3 decimals and its error re-measured at 20 001 points (plus a golden-section refinement around
+ * the worst one), so the `maxError` reported is that of the printed CSS.
  */
 import type { EasingFunction } from '../src/easing/index';
 import { cubicBezier, easingDerivative } from '../src/easing/index';
@@ -118,8 +118,9 @@ function measure(c: EasingFunction, f: EasingFunction): number {
 /**
  * The best cubic-bezier() for `easing` and its maximum error, or `undefined` when even the best
  * one found misses `accuracy` (an elastic or a bounce has no cubic-bezier within 0.01).
- * Deterministic; costs a few tens of thousands of easing evaluations (a few ms to ~100 ms).
- * @example fitCubicBezier(sineIn) // { text: 'cubic-bezier(0.364, 0, 0.667, 0.385)'-like, maxError ≈ 0.0008 }
+ * Deterministic; costs about 50 000 easing evaluations and as many cubicBezier constructions
+ * (tens to hundreds of ms): meant for build time and the CLI, not per frame.
+ * @example fitCubicBezier(sineIn) // { text: 'cubic-bezier(0.361, 0, 0.674, 0.488)', maxError: 0.00038, … }
  * @throws {TypeError} if `easing` is not a function. {RangeError} if `accuracy` is not a finite
  * number > 0.
  */
