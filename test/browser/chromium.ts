@@ -8,13 +8,13 @@
  */
 import { existsSync } from 'node:fs';
 import type { Browser, Page } from 'playwright-core';
-import { chromium } from 'playwright-core';
 import { describe, it } from 'vitest';
 import {
   blankDocument,
   chromiumArgs,
   chromiumPath,
   installCommand,
+  launch,
 } from '../../scripts/lib/launch.mjs';
 
 export { blankDocument, chromiumArgs, chromiumPath, installCommand };
@@ -27,11 +27,8 @@ export const chromiumAvailable: boolean = existsSync(chromiumPath);
  * launch its own fresh temporary profile, deleted on `browser.close()`.
  * Throws when the binary is missing (it never downloads one).
  */
-export async function launchChromium(): Promise<Browser> {
-  if (!chromiumAvailable) {
-    throw new Error(`launchChromium: no Chromium at ${chromiumPath}; run \`${installCommand}\``);
-  }
-  return chromium.launch({ executablePath: chromiumPath, args: [...chromiumArgs] });
+export function launchChromium(): Promise<Browser> {
+  return launch();
 }
 
 /** Opens a new page holding {@link blankDocument}, ready for `el.animate(...)`. */
