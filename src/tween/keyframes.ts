@@ -205,6 +205,9 @@ function perProperty(keyframes: Keyframes): Map<string, RawKeyframe[]> {
   return map;
 }
 
+const NO_EASINGS: readonly undefined[] = [undefined, undefined];
+const OFFSETS_01: readonly number[] = [0, 1];
+
 /**
  * One property's keyframes after the implicit ends are filled in: offsets o[0] = 0 ≤ … ≤
  * o[n−1] = 1, values (a vector property stores `dim` numbers per keyframe) and the easing of
@@ -215,82 +218,102 @@ export class Channel {
   readonly key: string;
   /** 0 for a number property, else the array length. */
   readonly dim: number;
-  readonly offsets: Float64Array;
-  readonly values: Float64Array;
-  readonly easings: (BeforeFlagEasingFunction | undefined)[];
-  /** Which keyframe values come from the underlying value (filled in at the first write). */
-  private readonly implicit: boolean[];
-  /** The value before the first write (restored by `clear`). */
-  readonly underlying: Float64Array;
+  readonly offsets: readonly number[];
+  readonly values: number[];
+  readonly easings: readonly (BeforeFlagEasingFunction | undefined)[];
+  /** Indices of the keyframes whose value is the underlying value (filled in at the first write). */
+  private readonly implicit: readonly number[];
+  /** The value before the first write (restored by `clear`), one number per component. */
+  readonly underlying: number[];
   captured = false;
   /** Velocity correction per component (retarget), or undefined. */
-  bump: Float64Array | undefined;
+  bump: readonly number[] | undefined;
   private readonly n: number;
-  private readonly linear2: boolean;
+  /** Two keyframes, one number, linear: the scheduler may write it inline. */
+  readonly simple: boolean;
 
   constructor(key: string, frames: readonly RawKeyframe[], dim: number) {
     this.key = key;
     this.dim = dim;
-    const list = frames.slice();
-    const first = list[0];
-    const last = list[list.length - 1];
-    if (first?.offset !== 0) list.unshift({ offset: 0, value: undefined, easing: undefined });
-    if (last?.offset !== 1) list.push({ offset: 1, value: undefined, easing: undefined });
-    const n = list.length;
     const width = dim === 0 ? 1 : dim;
+    const first = frames[0];
+    const last = frames[frames.length - 1];
+    const lead = first === undefined || first.offset !== 0 ? 1 : 0;
+    const trail = last === undefined || last.offset !== 1 ? 1 : 0;
+    const n = frames.length + lead + trail;
     this.n = n;
-    this.offsets = new Float64Array(n);
-    this.values = new Float64Array(n * width);
-    this.implicit = [];
-    this.easings = [];
-    this.underlying = new Float64Array(width);
-    for (let i = 0; i < n; i++) {
-      const frame = list[i] as RawKeyframe;
-      this.offsets[i] = frame.offset;
-      this.easings.push(frame.easing);
-      this.implicit.push(frame.value === undefined);
-      if (frame.value !== undefined) {
-        if (dim === 0) this.values[i] = frame.value as number;
-        else this.values.set(frame.value as readonly number[], i * width);
-      }
+    const implicit: number[] = [];
+    const values: number[] = new Array(n * width).fill(0);
+    let plain = true;
+    if (lead) implicit.push(0);
+    for (let i = 0; i < frames.length; i++) {
+      const frame = frames[i] as RawKeyframe;
+      const at = i + lead;
+      if (frame.easing !== undefined) plain = false;
+      const value = frame.value;
+      if (value === undefined) implicit.push(at);
+      else if (dim === 0) values[at] = value as number;
+      else
+        for (let k = 0; k < width; k++)
+          values[at * width + k] = (value as readonly number[])[k] as number;
     }
-    this.linear2 = n === 2 && dim === 0 && this.easings[0] === undefined;
+    if (trail) implicit.push(n - 1);
+    this.values = values;
+    this.implicit = implicit;
+    if (n === 2) this.offsets = OFFSETS_01;
+    else {
+      const offsets: number[] = new Array(n);
+      offsets[0] = 0;
+      offsets[n - 1] = 1;
+      for (let i = 0; i < frames.length; i++) offsets[i + lead] = (frames[i] as RawKeyframe).offset;
+      this.offsets = offsets;
+    }
+    if (plain && n === 2) this.easings = NO_EASINGS;
+    else {
+      const easings: (BeforeFlagEasingFunction | undefined)[] = new Array(n).fill(undefined);
+      for (let i = 0; i < frames.length; i++) easings[i + lead] = (frames[i] as RawKeyframe).easing;
+      this.easings = easings;
+    }
+    this.underlying = dim === 0 ? [0] : new Array(width).fill(0);
+    this.simple = n === 2 && dim === 0 && this.easings[0] === undefined;
   }
 
   /** Reads the underlying value and fills the implicit keyframes with it. */
   capture(target: Record<string, unknown>): void {
     const current = target[this.key];
+    const implicit = this.implicit;
     if (this.dim === 0) {
       const v = typeof current === 'number' ? current : 0;
       this.underlying[0] = v;
-      for (let i = 0; i < this.n; i++) if (this.implicit[i]) this.values[i] = v;
+      for (let i = 0; i < implicit.length; i++) this.values[implicit[i] as number] = v;
     } else {
       const width = this.dim;
       const array =
         Array.isArray(current) || ArrayBuffer.isView(current)
-          ? (current as ArrayLike<number>)
+          ? (current as unknown as ArrayLike<number>)
           : undefined;
       for (let k = 0; k < width; k++) {
         const v = array && typeof array[k] === 'number' ? (array[k] as number) : 0;
         this.underlying[k] = v;
-        for (let i = 0; i < this.n; i++) if (this.implicit[i]) this.values[i * width + k] = v;
+        for (let i = 0; i < implicit.length; i++)
+          this.values[(implicit[i] as number) * width + k] = v;
       }
-      if (!array || array.length < width) target[this.key] = Array.from(this.underlying);
+      if (!array || array.length < width) target[this.key] = this.underlying.slice();
     }
     this.captured = true;
   }
 
-  /** The interval index for iteration progress p (web-animations-1 §5.3.4 step 9–11). */
+  /** The interval index for iteration progress p (web-animations-1 §5.3.4 steps 9–11). */
   interval(p: number): number {
     const o = this.offsets;
     const n = this.n;
     if (p >= 1) return n - 2;
     let j = 0;
-    while (j < n - 2 && o[j + 1] <= p) j++;
+    while (j < n - 2 && (o[j + 1] as number) <= p) j++;
     return j;
   }
 
-  /** The eased interval progress and interval for iteration progress p. */
+  /** The eased progress within interval j. */
   private local(p: number, j: number): number {
     const o0 = this.offsets[j] as number;
     const o1 = this.offsets[j + 1] as number;
@@ -318,7 +341,7 @@ export class Channel {
   /** Writes the value for iteration progress p into `target`. */
   write(target: Record<string, unknown>, p: number): void {
     if (!this.captured) this.capture(target);
-    if (this.linear2 && this.bump === undefined) {
+    if (this.simple && this.bump === undefined) {
       target[this.key] = lerp(this.values[0] as number, this.values[1] as number, p);
       return;
     }
@@ -342,7 +365,7 @@ export class Channel {
 
   /**
    * d(value)/dp of component k at iteration progress p: the interval's slope times its easing's
-   * derivative, plus the velocity term's. `derivative` gives the easing derivative of interval j.
+   * derivative, plus the velocity term's. `derivative(j, t)` is the easing derivative of interval j.
    */
   slope(p: number, k: number, derivative: (j: number, t: number) => number): number {
     const width = this.dim === 0 ? 1 : this.dim;
@@ -402,6 +425,7 @@ export class KeyframeEffect implements Effect {
       return;
     }
     this.channels = [];
+    if (this.simpleForm(keyframes)) return;
     for (const [key, frames] of perProperty(keyframes)) {
       const vector = frames.find((f) => f.value !== undefined && isVector(f.value));
       const dim = vector ? (vector.value as readonly number[]).length : 0;
@@ -435,6 +459,64 @@ export class KeyframeEffect implements Effect {
       }
       this.channels.push(new Channel(key, frames, dim));
     }
+  }
+
+  /**
+   * The common form `{ x: [a, b] }` / `{ x: b }` (numbers only, no offset or easing lists),
+   * built without the general parser. Returns false, having built nothing, for anything else.
+   */
+  private simpleForm(keyframes: Keyframes): boolean {
+    if (Array.isArray(keyframes) || typeof keyframes !== 'object' || keyframes === null)
+      return false;
+    const record = keyframes as Readonly<Record<string, unknown>>;
+    const keys = Object.keys(record);
+    for (let i = 0; i < keys.length; i++) {
+      const key = keys[i] as string;
+      if (
+        key === 'offset' ||
+        key === 'easing' ||
+        key === 'composite' ||
+        key === 'from' ||
+        key === 'to'
+      )
+        return false;
+      const v = record[key];
+      if (typeof v === 'number') {
+        if (!Number.isFinite(v) || typeof this.record[key] !== 'number') return false;
+      } else if (!Array.isArray(v) || v.length !== 2) return false;
+      else {
+        const a: unknown = v[0];
+        const b: unknown = v[1];
+        if (
+          typeof a !== 'number' ||
+          typeof b !== 'number' ||
+          !Number.isFinite(a) ||
+          !Number.isFinite(b)
+        )
+          return false;
+      }
+    }
+    for (let i = 0; i < keys.length; i++) {
+      const key = keys[i] as string;
+      const v = record[key] as number | readonly [number, number];
+      const frames: RawKeyframe[] =
+        typeof v === 'number'
+          ? [{ offset: 1, value: v, easing: undefined }]
+          : [
+              { offset: 0, value: v[0], easing: undefined },
+              { offset: 1, value: v[1], easing: undefined },
+            ];
+      this.channels.push(new Channel(key, frames, 0));
+    }
+    return true;
+  }
+
+  /** @internal The single plain number channel, once captured (the scheduler writes it inline). */
+  direct(): { readonly key: string; readonly a: number; readonly b: number } | undefined {
+    const channel = this.channels.length === 1 ? this.channels[0] : undefined;
+    if (channel === undefined || !channel.simple || channel.bump !== undefined || !channel.captured)
+      return undefined;
+    return { key: channel.key, a: channel.values[0] as number, b: channel.values[1] as number };
   }
 
   apply(progress: number): void {

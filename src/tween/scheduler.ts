@@ -168,6 +168,12 @@ export class Tween {
   /** @internal */ _activeDuration = 0;
   /** @internal */ _direction = 0;
   /** @internal */ _easing: (x: number, before?: boolean) => number;
+  // The direct write of a one-number two-keyframe linear keyframe effect (most tweens):
+  // `_target[_key] = lerp(_a, _b, progress)` inline in the hot loop, no call, no boxing.
+  /** @internal */ _target: Record<string, unknown> | null = null;
+  /** @internal */ _key = '';
+  /** @internal */ _a = 0;
+  /** @internal */ _b = 0;
 
   // Sampling state.
   /** @internal */ _iteration = Number.NaN;
@@ -469,6 +475,7 @@ export class Tween {
     this._lo = Math.max(Math.min(t.delay, end), 0);
     this._hi = Math.max(Math.min(t.delay + t.activeDuration, end), 0);
     this._fast = false;
+    this._target = null;
   }
 
   /** @internal Silently sets the current time (web-animations-1 §4.4.3). */
@@ -578,6 +585,7 @@ export class Scheduler {
   private _queued = 0;
   private _systems: SchedulerSystem[] = [];
   private _ticking = false;
+  private _inTick = false;
   private readonly _out: ComputedTiming = createComputedTiming();
 
   constructor(options: SchedulerOptions = {}) {
@@ -627,6 +635,11 @@ export class Scheduler {
     this._timeBase = this._mapped(this._clockTime);
     this._clockBase = this._clockTime;
     this._timeScale = scale;
+  }
+
+  /** How many tweens the next tick samples (active and pending; sleepers cost nothing). */
+  get activeCount(): number {
+    return this._active.length + this._pending.length;
   }
 
   /** How many tweens are active, sleeping or pending (those the scheduler holds a reference to). */
@@ -702,7 +715,16 @@ export class Scheduler {
     if (typeof clockTime !== 'number' || !Number.isFinite(clockTime)) {
       rangeError('Scheduler.tick', 'clockTime', 'a finite number', clockTime);
     }
-    if (this._ticking) throw new Error('Scheduler.tick: called from inside a tick');
+    if (this._inTick) throw new Error('Scheduler.tick: called from inside a tick');
+    this._inTick = true;
+    try {
+      this._tick(clockTime);
+    } finally {
+      this._inTick = false;
+    }
+  }
+
+  private _tick(clockTime: number): void {
     if (!this._ticked) {
       this._ticked = true;
       this._clockBase = clockTime;
@@ -808,12 +830,17 @@ export class Scheduler {
           const d = tween._direction;
           const reversed = d === 1 || (d > 1 && (iteration % 2 !== 0) === (d === 2));
           const progress = tween._easing(reversed ? 1 - simple : simple, false);
-          try {
-            tween._effect.apply(progress, iteration, tween._rate >= 0 !== reversed);
-          } catch (error) {
-            this._fail(tween, error);
-            i--;
-            continue;
+          const target = tween._target;
+          if (target !== null) {
+            target[tween._key] = tween._a * (1 - progress) + tween._b * progress;
+          } else {
+            try {
+              tween._effect.apply(progress, iteration, tween._rate >= 0 !== reversed);
+            } catch (error) {
+              this._fail(tween, error);
+              i--;
+              continue;
+            }
           }
           let events = EV_UPDATE;
           if (iteration !== tween._iteration) {
@@ -891,6 +918,16 @@ export class Scheduler {
       leaves = true;
     } else if (out.phase === 'active') {
       tween._fast = this._compat === undefined;
+      const effect = tween._effect;
+      if (effect instanceof KeyframeEffect) {
+        const direct = effect.direct();
+        if (direct !== undefined) {
+          tween._target = effect.target as Record<string, unknown>;
+          tween._key = direct.key;
+          tween._a = direct.a;
+          tween._b = direct.b;
+        }
+      }
     } else {
       // Before or after the active interval: nothing changes until a boundary.
       const timing = tween._effect.timing;

@@ -1,0 +1,374 @@
+/**
+ * Tween runtime per frame: casteljau's Scheduler against GSAP, tween.js, anime.js 4, Motion 14
+ * and a bare struct-of-arrays floor, all driven by manual ticks on a virtual clock.
+ *
+ * N tweens (10^3, 10^4, 10^5), one numeric property each on its own plain object `{ x: 0 }`,
+ * 0 → 100 over 100 s with the same quadratic in-out easing function, all mid-flight.
+ * Measured: ns per tween per frame, bytes allocated per frame (heapUsed delta over frames with
+ * a semi-space large enough that no scavenge runs; "gc" marks a run where one did), create +
+ * first frame per tween, and the typed-array batch against its floor. Every contender's values
+ * are checked against 100·ease((t − t0)/100 s) before its figures count.
+ *
+ *   npx tsx bench/tween.bench.ts          (re-runs itself with --expose-gc --max-semi-space-size=256)
+ */
+import { spawnSync } from 'node:child_process';
+
+if (!process.execArgv.some((a) => a.startsWith('--max-semi-space-size'))) {
+  const run = spawnSync(
+    process.execPath,
+    [
+      ...process.execArgv.filter((a) => a !== '--expose-gc'),
+      '--expose-gc',
+      '--max-semi-space-size=256',
+      ...process.argv.slice(1),
+    ],
+    { stdio: 'inherit' },
+  );
+  process.exit(run.status ?? 1);
+}
+
+// The virtual clock: anime.js reads Date.now (captured when it loads), so fake it first.
+let fakeNow = 0;
+Date.now = () => fakeNow;
+
+const gc = (globalThis as { gc?: () => void }).gc ?? (() => {});
+const now = () => performance.now();
+
+const [{ gsap }, TWEEN, anime, motion, tween] = await Promise.all([
+  import('gsap'),
+  import('@tweenjs/tween.js'),
+  import('animejs'),
+  import('motion'),
+  import('../src/tween/index'),
+]);
+
+const ease = (x: number): number => (x < 0.5 ? 2 * x * x : 1 - ((-2 * x + 2) * (-2 * x + 2)) / 2);
+const DURATION = 100_000;
+let T0 = 1000;
+const DT = 1000 / 60;
+
+interface Contender {
+  readonly name: string;
+  /** Creates N tweens on `objects` starting at T0 and renders the first frame at T0. */
+  setup(objects: { x: number }[]): void;
+  /** Renders the frame at time t (ms). */
+  frame(t: number): void;
+  teardown(): void;
+}
+
+// ---- contenders -------------------------------------------------------------------------
+
+function casteljau(): Contender {
+  let s = new tween.Scheduler();
+  return {
+    name: 'casteljau',
+    setup(objects) {
+      s = new tween.Scheduler();
+      s.tick(T0 - DT);
+      for (let i = 0; i < objects.length; i++) {
+        s.animate(objects[i] as object, { x: [0, 100] }, { duration: DURATION, easing: ease });
+      }
+      s.tick(T0);
+    },
+    frame(t) {
+      s.tick(t);
+    },
+    teardown() {
+      s = new tween.Scheduler();
+    },
+  };
+}
+
+function gsapContender(): Contender {
+  gsap.ticker.remove(gsap.updateRoot);
+  gsap.ticker.lagSmoothing(0);
+  gsap.ticker.sleep();
+  let tweens: gsap.core.Tween[] = [];
+  return {
+    name: 'GSAP 3',
+    setup(objects) {
+      gsap.updateRoot(T0 / 1000);
+      tweens = objects.map((o) => gsap.to(o, { x: 100, duration: DURATION / 1000, ease }));
+      gsap.updateRoot(T0 / 1000);
+    },
+    frame(t) {
+      gsap.updateRoot(t / 1000);
+    },
+    teardown() {
+      for (const t of tweens) t.kill();
+      tweens = [];
+    },
+  };
+}
+
+function tweenJs(): Contender {
+  let group = new TWEEN.Group();
+  return {
+    name: 'tween.js 25',
+    setup(objects) {
+      group = new TWEEN.Group();
+      for (const o of objects) {
+        new TWEEN.Tween(o, group).to({ x: 100 }, DURATION).easing(ease).start(T0);
+      }
+      group.update(T0);
+    },
+    frame(t) {
+      group.update(t);
+    },
+    teardown() {
+      group.removeAll();
+    },
+  };
+}
+
+function animeJs(): Contender {
+  anime.engine.useDefaultMainLoop = false;
+  let animations: { cancel(): unknown }[] = [];
+  return {
+    name: 'anime.js 4',
+    setup(objects) {
+      fakeNow = T0;
+      animations = objects.map((o) =>
+        anime.animate(o, { x: [0, 100], duration: DURATION, ease, composition: 'none' }),
+      );
+      anime.engine.update();
+    },
+    frame(t) {
+      fakeNow = t;
+      anime.engine.update();
+    },
+    teardown() {
+      for (const a of animations) a.cancel();
+      animations = [];
+      anime.engine.update();
+    },
+  };
+}
+
+function motionContender(): Contender {
+  motion.MotionGlobalConfig.useManualTiming = true;
+  let animations: { stop(): void }[] = [];
+  return {
+    name: 'Motion 14',
+    setup(objects) {
+      motion.processFrame(T0 - DT);
+      animations = objects.map((o) =>
+        motion.animateValue({
+          keyframes: [0, 100],
+          duration: DURATION,
+          ease,
+          onUpdate: (v: number) => {
+            o.x = v;
+          },
+        }),
+      );
+      motion.processFrame(T0);
+    },
+    frame(t) {
+      motion.processFrame(t);
+    },
+    teardown() {
+      for (const a of animations) a.stop();
+      animations = [];
+    },
+  };
+}
+
+/** The floor: start and 1/duration in Float64Arrays, one loop writing the objects. */
+function floor(): Contender {
+  let objs: { x: number }[] = [];
+  let start = new Float64Array(0);
+  let inverse = new Float64Array(0);
+  let from = new Float64Array(0);
+  let to = new Float64Array(0);
+  return {
+    name: 'floor (SoA loop)',
+    setup(objects) {
+      objs = objects;
+      const n = objects.length;
+      start = new Float64Array(n).fill(T0);
+      inverse = new Float64Array(n).fill(1 / DURATION);
+      from = new Float64Array(n).fill(0);
+      to = new Float64Array(n).fill(100);
+      this.frame(T0);
+    },
+    frame(t) {
+      for (let i = 0; i < objs.length; i++) {
+        let p = (t - (start[i] as number)) * (inverse[i] as number);
+        p = p < 0 ? 0 : p > 1 ? 1 : p;
+        const e = ease(p);
+        (objs[i] as { x: number }).x = (from[i] as number) * (1 - e) + (to[i] as number) * e;
+      }
+    },
+    teardown() {
+      objs = [];
+    },
+  };
+}
+
+// ---- harness ----------------------------------------------------------------------------
+
+interface Result {
+  ns: number;
+  bytes: string;
+  create: number;
+  error: number;
+}
+
+/**
+ * Fresh objects of a fresh class for every run, so that no contender inherits another's hidden
+ * class or allocation-site feedback; `x` holds a double from the start.
+ */
+function makeObjects(n: number): { x: number }[] {
+  const Target = class {
+    x = 0.5;
+  };
+  const objects: { x: number }[] = [];
+  for (let i = 0; i < n; i++) objects.push(new Target());
+  for (const o of objects) o.x = 0;
+  return objects;
+}
+
+function measure(c: Contender, n: number): Result {
+  T0 = fakeNow + 10 * DURATION; // time only moves forwards, for every contender
+  fakeNow = T0;
+  const objects = makeObjects(n);
+  gc();
+  const c0 = now();
+  c.setup(objects);
+  const create = ((now() - c0) * 1e6) / n;
+  let t = T0;
+  for (let f = 0; f < 30; f++) c.frame((t += DT));
+  // Timing: rounds of frames; keep the best round.
+  const framesPerRound = Math.max(5, Math.min(600, Math.round(3e6 / n)));
+  let best = Number.POSITIVE_INFINITY;
+  for (let round = 0; round < 5; round++) {
+    const r0 = now();
+    for (let f = 0; f < framesPerRound; f++) c.frame((t += DT));
+    best = Math.min(best, (now() - r0) / framesPerRound);
+  }
+  // Allocation: heapUsed across frames after a full GC.
+  gc();
+  const frames = Math.max(5, Math.min(200, Math.round(2e6 / n)));
+  const h0 = process.memoryUsage().heapUsed;
+  for (let f = 0; f < frames; f++) c.frame((t += DT));
+  const h1 = process.memoryUsage().heapUsed;
+  const perFrame = (h1 - h0) / frames;
+  const bytes = h1 < h0 ? 'gc' : perFrame < 1 ? '0' : perFrame.toFixed(0);
+  // Correctness: every object against the expected value at the last frame.
+  fakeNow = t;
+  const expected = 100 * ease((t - T0) / DURATION);
+  let error = 0;
+  for (const o of objects) error = Math.max(error, Math.abs(o.x - expected));
+  c.teardown();
+  return { ns: (best * 1e6) / n, bytes, create, error };
+}
+
+function batchVsFloor(n: number): { batch: number; floor: number; error: number } {
+  const batch = new tween.TweenBatch(n, { easing: ease });
+  for (let i = 0; i < n; i++) batch.add(0, 100, DURATION, 0, T0);
+  const start = new Float64Array(n).fill(T0);
+  const inverse = new Float64Array(n).fill(1 / DURATION);
+  const from = new Float64Array(n);
+  const to = new Float64Array(n).fill(100);
+  const values = new Float64Array(n);
+  const floorFrame = (t: number) => {
+    for (let i = 0; i < n; i++) {
+      let p = (t - (start[i] as number)) * (inverse[i] as number);
+      p = p < 0 ? 0 : p > 1 ? 1 : p;
+      const e = ease(p);
+      values[i] = (from[i] as number) * (1 - e) + (to[i] as number) * e;
+    }
+  };
+  const frames = Math.max(20, Math.min(2000, Math.round(2e7 / n)));
+  let bestBatch = Number.POSITIVE_INFINITY;
+  let bestFloor = Number.POSITIVE_INFINITY;
+  let t = T0;
+  for (let round = 0; round < 7; round++) {
+    let r0 = now();
+    for (let f = 0; f < frames; f++) batch.update((t += DT));
+    bestBatch = Math.min(bestBatch, (now() - r0) / frames);
+    r0 = now();
+    for (let f = 0; f < frames; f++) floorFrame(t);
+    bestFloor = Math.min(bestFloor, (now() - r0) / frames);
+  }
+  floorFrame(t);
+  let error = 0;
+  for (let k = 0; k < n; k++)
+    error = Math.max(error, Math.abs((batch.values[k] as number) - (values[k] as number)));
+  return { batch: (bestBatch * 1e6) / n, floor: (bestFloor * 1e6) / n, error };
+}
+
+/** 10^6 create-and-finish cycles: the heap after equals the heap before. */
+function releaseCheck(): { before: number; after: number } {
+  const s = new tween.Scheduler();
+  s.tick(0);
+  const target = { x: 0 };
+  gc();
+  const before = process.memoryUsage().heapUsed;
+  let t = 0;
+  for (let i = 0; i < 1_000_000; i++) {
+    const a = s.animate(target, { x: [0, 1] }, { duration: 10 });
+    a.onComplete = () => {};
+    s.tick((t += 16));
+    s.tick((t += 16));
+  }
+  gc();
+  const after = process.memoryUsage().heapUsed;
+  if (s.size !== 0) throw new Error(`releaseCheck: ${s.size} tweens still held`);
+  return { before, after };
+}
+
+const contenders = [floor(), casteljau(), gsapContender(), tweenJs(), animeJs(), motionContender()];
+const fmt = (x: number, d = 1) => (x >= 100 ? x.toFixed(0) : x.toFixed(d));
+
+console.log(`node ${process.version}, ${new Date(performance.timeOrigin).toISOString()}`);
+for (const n of [1_000, 10_000, 100_000]) {
+  const rows: [string, Result][] = [];
+  for (const c of contenders) {
+    if (c.name.startsWith('Motion') && n > 10_000 && process.env.BENCH_MOTION_1E5 !== '1') {
+      // Motion needs ~10 ms per 10^4 tweens per frame; at 10^5 it is run on request only.
+      rows.push([c.name, { ns: Number.NaN, bytes: '-', create: Number.NaN, error: 0 }]);
+      continue;
+    }
+    rows.push([c.name, measure(c, n)]);
+  }
+  const ours = rows.find(([name]) => name === 'casteljau')?.[1];
+  const peers = rows.filter(([name]) => name !== 'casteljau' && !name.startsWith('floor'));
+  const fastest = Math.min(...peers.map(([, r]) => r.ns).filter((x) => x === x));
+  const gsapCreate = rows.find(([name]) => name.startsWith('GSAP'))?.[1].create ?? Number.NaN;
+  console.log(`\nN = ${n}`);
+  console.log(
+    '| contender | ns / tween / frame | × casteljau | bytes / frame | create + first frame (ns / tween) | max |error| |',
+  );
+  console.log('|---|---:|---:|---:|---:|---:|');
+  for (const [name, r] of rows) {
+    const ratio = ours ? r.ns / ours.ns : Number.NaN;
+    console.log(
+      `| ${name} | ${fmt(r.ns)} | ${fmt(ratio, 2)} | ${r.bytes} | ${fmt(r.create)} | ${r.error.toExponential(1)} |`,
+    );
+  }
+  if (ours) {
+    console.log(
+      `casteljau per frame = ${(ours.ns / fastest).toFixed(3)} × fastest peer (target ≤ 0.25); create = ${(ours.create / gsapCreate).toFixed(3)} × GSAP (target ≤ 0.25)`,
+    );
+  }
+  for (const [name, r] of rows) {
+    if (r.error > 0.05) console.log(`WARNING: ${name} is off by ${r.error} at N = ${n}`);
+  }
+}
+
+console.log('\nTyped-array batch (TweenBatch.update) vs a bare SoA loop into a Float64Array');
+console.log('| N | batch ns / item | floor ns / item | batch / floor | max |diff| |');
+console.log('|---:|---:|---:|---:|---:|');
+for (const n of [1_000, 10_000, 100_000]) {
+  const r = batchVsFloor(n);
+  console.log(
+    `| ${n} | ${fmt(r.batch, 2)} | ${fmt(r.floor, 2)} | ${(r.batch / r.floor).toFixed(2)} | ${r.error} |`,
+  );
+}
+
+const release = releaseCheck();
+console.log(
+  `\n10^6 create-and-finish cycles: heapUsed ${(release.before / 1e6).toFixed(2)} MB → ${(release.after / 1e6).toFixed(2)} MB (Δ ${((release.after - release.before) / 1e3).toFixed(1)} kB)`,
+);
