@@ -18,7 +18,7 @@ import { asciiLower, tokenize } from './css-tokens';
 import { cubicBezier } from './cubic-bezier';
 import { keywordEasing } from './keywords';
 import { linearFromPercentStops, type RawStop } from './linear';
-import { steps } from './steps';
+import { STEP_POSITIONS, steps } from './steps';
 import type { BeforeFlagEasingFunction, CompatOptions, EasingKeyword, StepPosition } from './types';
 
 const FN = 'parseEasing';
@@ -32,14 +32,8 @@ const KEYWORDS: readonly EasingKeyword[] = [
   'step-start',
   'step-end',
 ];
-const POSITIONS: readonly StepPosition[] = [
-  'jump-start',
-  'jump-end',
-  'jump-none',
-  'jump-both',
-  'start',
-  'end',
-];
+/** Long inputs are quoted up to this many UTF-16 units in error messages. */
+const QUOTE_LIMIT = 200;
 
 function cursor(text: string): Cursor {
   const c: Cursor = {
@@ -47,7 +41,11 @@ function cursor(text: string): Cursor {
     i: 0,
     depth: 0,
     fail(reason: string, at = peek(c).start): never {
-      throw new SyntaxError(`${FN}: ${reason} at position ${at} in ${JSON.stringify(text)}`);
+      const quoted =
+        text.length > QUOTE_LIMIT
+          ? `${JSON.stringify(text.slice(0, QUOTE_LIMIT))}… (${text.length} characters)`
+          : JSON.stringify(text);
+      throw new SyntaxError(`${FN}: ${reason} at position ${at} in ${quoted}`);
     },
   };
   return c;
@@ -151,7 +149,8 @@ function parseSteps(c: Cursor, options: CompatOptions | undefined): BeforeFlagEa
     skipWhitespace(c);
     const p = peek(c);
     const name = p.type === 'ident' ? asciiLower(p.value) : '';
-    if (!POSITIONS.includes(name as StepPosition)) c.fail('expected a <step-position>', p.start);
+    if (!STEP_POSITIONS.includes(name as StepPosition))
+      c.fail('expected a <step-position>', p.start);
     position = name as StepPosition;
     c.i++;
   }

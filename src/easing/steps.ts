@@ -6,7 +6,8 @@ import { registerEasing } from './registry';
 import type { BeforeFlagEasingFunction, CompatOptions, StepPosition } from './types';
 
 const FN = 'steps';
-const POSITIONS: readonly StepPosition[] = [
+/** The six `<step-position>` keywords. */
+export const STEP_POSITIONS: readonly StepPosition[] = [
   'jump-start',
   'jump-end',
   'jump-none',
@@ -61,8 +62,8 @@ export function steps(
     rangeError(FN, 'count', 'a positive integer', count);
   }
   if (typeof position !== 'string') typeError(FN, 'position', 'a <step-position>', position);
-  if (!POSITIONS.includes(position)) {
-    rangeError(FN, 'position', `one of ${POSITIONS.map((p) => show(p)).join(', ')}`, position);
+  if (!STEP_POSITIONS.includes(position)) {
+    rangeError(FN, 'position', `one of ${STEP_POSITIONS.map((p) => show(p)).join(', ')}`, position);
   }
   if (position === 'jump-none' && count < 2) {
     rangeError(FN, 'count', 'at least 2 for "jump-none"', count);

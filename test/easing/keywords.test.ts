@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { cubicBezier } from '../../src/easing/cubic-bezier';
+import { easingDerivative } from '../../src/easing/derivative';
 import {
   ease,
   easeIn,
@@ -28,7 +29,9 @@ describe('keywords', () => {
     for (const [k, [x1, y1, x2, y2]] of pairs) {
       const c = cubicBezier(x1 as number, y1 as number, x2 as number, y2 as number);
       for (const x of [-0.5, 0, 0.1, 0.25, 0.5, 0.75, 0.9, 1, 1.5]) expect(k(x)).toBe(c(x));
-      expect(registeredDerivative(k)).toBeDefined();
+      const dk = easingDerivative(k);
+      const dc = easingDerivative(c);
+      for (const x of [0.1, 0.5, 0.9]) expect(dk(x)).toBe(dc(x));
     }
     // Blink's unit-test values (±0.01 there); ours to 1e-3 of the rounded figures.
     expect(ease(0.25)).toBeCloseTo(0.409, 2);
