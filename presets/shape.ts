@@ -16,9 +16,9 @@ import { typeError } from '../src/internal/assert';
 /** Which part of a family a factory returns: CSS spelling, as in `ease-in-out`. */
 export type Variant = 'in' | 'out' | 'in-out' | 'out-in';
 
-/** f itself, with its derivative registered. */
+/** f itself (no wrapper, so no extra call per frame), with its derivative registered. */
 export const shapeIn = (f: EasingFunction, df: EasingFunction): EasingFunction =>
-  withDerivative((x: number) => f(x), df);
+  withDerivative(f, df);
 
 /** 1 − f(1 − x). */
 export const shapeOut = (f: EasingFunction, df: EasingFunction): EasingFunction =>
