@@ -135,10 +135,13 @@ function build(
       const ib = fin[a + 1] as number;
       const ob = out[a + 1] as number;
       if (pin[a] === pin[a + 1] || ia === ib) return ob;
+      const oa = out[a] as number;
       const t = (x - ia) / (ib - ia);
-      const d = ob - (out[a] as number);
+      const d = ob - oa;
       // From the nearer end: exact at both points, exact on flat segments and extensions.
-      return t <= 0.5 ? (out[a] as number) + t * d : ob - (1 - t) * d;
+      // Outputs near ±MAX_VALUE can overflow d; the weighted form stays finite inside.
+      if (!Number.isFinite(d)) return oa * (1 - t) + ob * t;
+      return t <= 0.5 ? oa + t * d : ob - (1 - t) * d;
     };
     slope = (x) => {
       const a = segment(pin, 100, x);

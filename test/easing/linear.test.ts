@@ -151,6 +151,15 @@ describe('piecewiseLinear', () => {
     expect(registeredDerivative(flat)?.(0.2)).toBe(0);
   });
 
+  it('stays finite between outputs near ±MAX_VALUE', () => {
+    const big = Number.MAX_VALUE;
+    const f = piecewiseLinear([-big, big]);
+    expect(f(0)).toBe(-big);
+    expect(f(1)).toBe(big);
+    expect(f(0.5)).toBe(0);
+    expect(Number.isFinite(f(0.25))).toBe(true);
+  });
+
   it('returns NaN for NaN', () => {
     expect(piecewiseLinear([0, 1])(Number.NaN)).toBeNaN();
   });
