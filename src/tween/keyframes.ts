@@ -206,6 +206,12 @@ function perProperty(keyframes: Keyframes): Map<string, RawKeyframe[]> {
 }
 
 const NO_EASINGS: readonly undefined[] = [undefined, undefined];
+/** Shape markers for `new Channel(key, PAIR, 0, a, b)` and `new Channel(key, TO_ONLY, 0, b)`. */
+const PAIR: readonly RawKeyframe[] = [
+  { offset: 0, value: 0, easing: undefined },
+  { offset: 1, value: 0, easing: undefined },
+];
+const TO_ONLY: readonly RawKeyframe[] = [{ offset: 1, value: 0, easing: undefined }];
 const OFFSETS_01: readonly number[] = [0, 1];
 
 /**
@@ -232,7 +238,11 @@ export class Channel {
   /** Two keyframes, one number, linear: the scheduler may write it inline. */
   readonly simple: boolean;
 
-  constructor(key: string, frames: readonly RawKeyframe[], dim: number) {
+  /**
+   * `frames` are the property's keyframes; for the shared `PAIR` / `TO_ONLY` shapes the numbers
+   * come in `a` (and `b`), so the common `{ x: [a, b] }` / `{ x: b }` allocates no keyframe objects.
+   */
+  constructor(key: string, frames: readonly RawKeyframe[], dim: number, a = 0, b = 0) {
     this.key = key;
     this.dim = dim;
     const width = dim === 0 ? 1 : dim;
@@ -250,7 +260,7 @@ export class Channel {
       const frame = frames[i] as RawKeyframe;
       const at = i + lead;
       if (frame.easing !== undefined) plain = false;
-      const value = frame.value;
+      const value = frames === PAIR ? (i === 0 ? a : b) : frames === TO_ONLY ? a : frame.value;
       if (value === undefined) implicit.push(at);
       else if (dim === 0) values[at] = value as number;
       else
@@ -499,24 +509,21 @@ export class KeyframeEffect implements Effect {
     for (let i = 0; i < keys.length; i++) {
       const key = keys[i] as string;
       const v = record[key] as number | readonly [number, number];
-      const frames: RawKeyframe[] =
+      this.channels.push(
         typeof v === 'number'
-          ? [{ offset: 1, value: v, easing: undefined }]
-          : [
-              { offset: 0, value: v[0], easing: undefined },
-              { offset: 1, value: v[1], easing: undefined },
-            ];
-      this.channels.push(new Channel(key, frames, 0));
+          ? new Channel(key, TO_ONLY, 0, v)
+          : new Channel(key, PAIR, 0, v[0], v[1]),
+      );
     }
     return true;
   }
 
   /** @internal The single plain number channel, once captured (the scheduler writes it inline). */
-  direct(): { readonly key: string; readonly a: number; readonly b: number } | undefined {
+  direct(): Channel | undefined {
     const channel = this.channels.length === 1 ? this.channels[0] : undefined;
     if (channel === undefined || !channel.simple || channel.bump !== undefined || !channel.captured)
       return undefined;
-    return { key: channel.key, a: channel.values[0] as number, b: channel.values[1] as number };
+    return channel;
   }
 
   apply(progress: number): void {

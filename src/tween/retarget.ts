@@ -143,9 +143,9 @@ export function retarget(
         }
       }
     }
-    if (any) channel.bump = bump;
+    if (any) channel.bump = Array.from(bump);
     if (previous?.captured) {
-      channel.underlying.set(previous.underlying);
+      for (let k = 0; k < width; k++) channel.underlying[k] = previous.underlying[k] as number;
       channel.captured = true;
     } else if (previous === undefined) {
       channel.capture(record);

@@ -586,6 +586,7 @@ export class Scheduler {
   private _systems: SchedulerSystem[] = [];
   private _ticking = false;
   private _inTick = false;
+  private _stepLength = 0;
   private readonly _out: ComputedTiming = createComputedTiming();
 
   constructor(options: SchedulerOptions = {}) {
@@ -754,11 +755,15 @@ export class Scheduler {
         }
         this._stepCount++;
         steps++;
-        this._run(this._stepOrigin + this._stepCount * step, step);
+        this.time = this._stepOrigin + this._stepCount * step;
+        this._stepLength = step;
+        this._run();
       }
       this.alpha = Math.max(0, (this._mapped(clockTime) - this.time) / step);
     } else {
-      this._run(target, target - this.time);
+      this._stepLength = target - this.time;
+      this.time = target;
+      this._run();
     }
     this._sleepClock();
   }
@@ -774,9 +779,11 @@ export class Scheduler {
   }
 
   /** One sampling pass at scheduler time `time`. */
-  private _run(time: number, step: number): void {
+  private _run(): void {
+    // Times travel in fields, not arguments: a double argument to a call V8 does not inline
+    // is boxed, and this runs every frame.
+    const time = this.time;
     this._ticking = true;
-    this.time = time;
     try {
       const heap = this._heap;
       while (heap.length > 0 && (heap[0] as Tween)._wake <= time) {
@@ -792,7 +799,7 @@ export class Scheduler {
         }
         pending.length = 0;
       }
-      this._sampleActive(time);
+      this._sampleActive();
       const systems = this._systems;
       for (let i = 0; i < systems.length; i++) {
         try {
@@ -807,7 +814,7 @@ export class Scheduler {
     this._flush();
     if (this.onStep) {
       try {
-        this.onStep(time, step);
+        this.onStep(time, this._stepLength);
       } catch (error) {
         this._report(error, undefined);
       }
@@ -815,7 +822,8 @@ export class Scheduler {
   }
 
   /** The hot loop: every active tween, fast path inside the active interval. */
-  private _sampleActive(time: number): void {
+  private _sampleActive(): void {
+    const time = this.time;
     const active = this._active;
     for (let i = 0; i < active.length; i++) {
       const tween = active[i] as Tween;
@@ -924,8 +932,8 @@ export class Scheduler {
         if (direct !== undefined) {
           tween._target = effect.target as Record<string, unknown>;
           tween._key = direct.key;
-          tween._a = direct.a;
-          tween._b = direct.b;
+          tween._a = direct.values[0] as number;
+          tween._b = direct.values[1] as number;
         }
       }
     } else {
