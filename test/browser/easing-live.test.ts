@@ -24,6 +24,7 @@ import {
   parseStrings,
   randomCubic,
   randomEdgeCubic,
+  randomExtremeCubic,
   randomLinear,
   STEP_POSITIONS,
   smoothInputs,
@@ -46,7 +47,8 @@ import { describeBrowser, launchChromium } from './chromium';
 const seed = process.env.CASTELJAU_SEED ? Number(process.env.CASTELJAU_SEED) : clockSeed();
 const replay = `seed ${seed}; replay with CASTELJAU_SEED=${seed}`;
 
-type Kind = 'cubic' | 'steps' | 'linear' | 'keyword';
+/** `extreme` cubics (|y| up to 1e12, x within 1e-9 of the ends) are only checked in compat mode. */
+type Kind = 'cubic' | 'extreme' | 'steps' | 'linear' | 'keyword';
 interface Probe {
   readonly kind: Kind;
   readonly easing: string;
@@ -89,6 +91,11 @@ function buildProbes(): { probes: Probe[]; parseTexts: string[] } {
     if (i % 5 === 0) addOutside('cubic', c, outsideInputs(rng, 4));
   }
   for (let i = 0; i < 4; i++) add('cubic', rng.pick(DEGENERATE_CUBICS), denseInputs(rng));
+  for (let i = 0; i < 30; i++) {
+    const c = randomExtremeCubic(rng);
+    add('extreme', c, smoothInputs(rng, 6, 2));
+    if (i % 3 === 0) addOutside('extreme', c, outsideInputs(rng, 4));
+  }
   const stepTexts = allStepsTexts();
   for (let i = 0; i < 30; i++) {
     const text = i < 15 ? rng.pick(stepTexts) : stepsText(rng.int(2, 60), rng.pick(STEP_POSITIONS));
@@ -200,7 +207,13 @@ describeBrowser('easing engine against live Chromium', () => {
       s.inputs.forEach((x, i) => {
         const ours = f(x, s.before);
         const theirs = s.outputs[i] as number;
-        if (!same(ours, theirs)) {
+        // A registered <number> is finite: an infinite output reads back as ±DBL_MAX.
+        const clamped =
+          s.via === 'custom-property' &&
+          Math.abs(theirs) === Number.MAX_VALUE &&
+          Math.abs(ours) >= Number.MAX_VALUE &&
+          Math.sign(ours) === Math.sign(theirs);
+        if (!same(ours, theirs) && !clamped) {
           failures.push(
             `${s.easing} at ${x} (before ${s.before}, ${s.via}): ours ${ours}, Chromium ${theirs}`,
           );
@@ -214,7 +227,12 @@ describeBrowser('easing engine against live Chromium', () => {
     const failures: string[] = [];
     let checked = 0;
     for (const s of samples) {
-      const params = s.kind === 'keyword' ? KEYWORD_CURVES[s.easing] : cubicParams(s.easing);
+      const params =
+        s.kind === 'keyword'
+          ? KEYWORD_CURVES[s.easing]
+          : s.kind === 'cubic'
+            ? cubicParams(s.easing)
+            : undefined;
       if (!params || s.via !== 'progress') continue;
       const ours = parseEasing(s.easing);
       const slope = easingDerivative(ours);
