@@ -141,7 +141,9 @@ const plot: CliCommand = {
     const finite = columns.flatMap((c) => [c.lo, c.hi]).filter(Number.isFinite);
     const ymin = Math.min(0, ...finite);
     const ymax = Math.max(1, ...finite);
-    const row = (y: number) => Math.round(((ymax - y) / (ymax - ymin)) * (height - 1));
+    // Halves keep ymax − ymin finite for outputs near ±Number.MAX_VALUE.
+    const row = (y: number) =>
+      Math.round(((ymax / 2 - y / 2) / (ymax / 2 - ymin / 2)) * (height - 1));
     const grid = Array.from({ length: height }, () => Array.from({ length: width }, () => ' '));
     for (const level of [0, 1]) {
       const r = row(level);

@@ -57,6 +57,20 @@ describe('casteljau CLI', () => {
     for (const l of grid) expect(body(l)).toHaveLength(40);
   });
 
+  it('plot copes with outputs at ±Number.MAX_VALUE', () => {
+    const r = run(
+      'plot',
+      'linear(calc(-infinity), calc(infinity))',
+      '--width',
+      '10',
+      '--height',
+      '5',
+    );
+    expect(r.status).toBe(0);
+    expect(r.out[1]).toMatch(/^1\.79769e\+308 \|/);
+    expect(r.out[5]).toMatch(/^-1\.79769e\+308 \|\*/);
+  });
+
   it('css prints the canonical CSS', () => {
     expect(run('css', 'Ease\\2d in-out').out).toEqual(['ease-in-out']);
     expect(run('css', 'steps(3, jump-end)').out).toEqual(['steps(3)']);
