@@ -161,7 +161,10 @@ export function curveEditor(store: Store): HTMLElement {
       attr(curve, { d: samplePath(state.easing, 1000, (x, y) => [px(x), py(y)]) });
     }
     svg.classList.toggle('no-handles', !hs);
-    for (const input of Object.values(inputs)) input.disabled = !hs;
+    for (const input of Object.values(inputs)) {
+      input.disabled = !hs;
+      if (!hs) input.value = '';
+    }
     cssText.textContent = state.text;
     origin.textContent = `loaded from: ${state.origin}`;
   }

@@ -5,8 +5,11 @@
 import { documentTimelineClock } from 'casteljau/dom';
 import { Scheduler } from 'casteljau/tween';
 import { curveEditor } from './curve-editor';
+import { pathsPanel } from './paths';
+import { presetsGallery } from './presets-gallery';
 import { preview } from './preview';
 import { fromText, Store } from './state';
+import { timingPanel } from './timing-panel';
 import './style.css';
 
 const store = new Store({ easing: fromText('ease-in-out', 'default'), duration: 1000 });
@@ -20,4 +23,10 @@ const scheduler = new Scheduler({
 
 const app = document.getElementById('app');
 if (!app) throw new Error('playground: no #app element');
-app.append(curveEditor(store), preview(store, scheduler));
+app.append(
+  curveEditor(store),
+  preview(store, scheduler),
+  timingPanel(store, scheduler),
+  presetsGallery(store),
+  pathsPanel(scheduler),
+);

@@ -8,6 +8,8 @@
  * (`getAnimations()[0]`, a CSSTransition) is paused with `currentTime = t`, so the browser
  * computes its value the way it does in any frame; the casteljau tween is paused with
  * `currentTime = t` and the scheduler is ticked at once, so it writes that time's value now.
+ * Playing, the tween takes the transition's `startTime` once the transition is ready (both are
+ * on the document timeline, which is also the scheduler's clock), so the two run frame for frame.
  */
 import { animate } from 'casteljau/dom';
 import { easingDerivative } from 'casteljau/easing';
@@ -174,14 +176,34 @@ export function preview(store: Store, scheduler: Scheduler): HTMLElement {
         onComplete: () => setPlaying(false),
       },
     );
-    if (!run) {
-      tween.pause();
-      css?.pause();
-    }
+    // Held at `at` until the CSS transition has started; then the tween takes the
+    // transition's start time, so both count the same document-timeline time from then on.
+    tween.pause();
     tween.currentTime = at;
-    if (css) css.currentTime = at;
-    if (!run) scheduler.tick(frameTime());
+    if (css) {
+      if (!run) css.pause();
+      css.currentTime = at;
+    }
+    scheduler.tick(frameTime());
     show(at);
+    if (!run) return;
+    const ours = tween;
+    const theirs = css;
+    if (!theirs) {
+      ours.play();
+      return;
+    }
+    theirs.ready.then(
+      () => {
+        const start = theirs.startTime;
+        if (ours !== tween || ours.playState === 'idle') return;
+        if (typeof start === 'number') ours.startTime = start;
+        else ours.play();
+      },
+      () => {
+        // Cancelled before it started (a newer build replaced it): nothing to follow.
+      },
+    );
   }
 
   function setPlaying(on: boolean): void {

@@ -54,11 +54,20 @@ export function fromHandles(handles: Handles, origin = 'editor'): EasingState {
   return { text: serializeEasing(easing), easing, handles, origin };
 }
 
-/** The state for any CSS easing text. Throws the parser's SyntaxError for invalid text. */
-export function fromText(text: string, origin = 'paste'): EasingState {
+/**
+ * The state for any CSS easing text; the text shown is its canonical form (`serializeEasing`),
+ * or the text as given with `keepText` (a generated `linear()`, shorter than Chromium's form).
+ * Throws the parser's SyntaxError for invalid text.
+ */
+export function fromText(text: string, origin = 'paste', keepText = false): EasingState {
   const parsed = parseEasing(text);
   const canonical = serializeEasing(parsed);
-  return { text: canonical, easing: parsed, handles: handlesOf(canonical), origin };
+  return {
+    text: keepText ? text.trim() : canonical,
+    easing: parsed,
+    handles: handlesOf(canonical),
+    origin,
+  };
 }
 
 type Listener = (state: AppState, previous: AppState) => void;

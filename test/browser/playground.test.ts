@@ -47,7 +47,7 @@ describeBrowser('playground', () => {
     await served?.close();
   });
 
-  const text = (name: string) => page.locator(id(name)).textContent();
+  const text = async (name: string) => (await page.locator(id(name)).textContent()) ?? '';
   const paste = async (value: string) => {
     await page.locator(id('easing-input')).fill(value);
   };
@@ -188,24 +188,115 @@ describeBrowser('playground', () => {
     await scrubTo(0);
     await page.locator(id('preview-play')).click();
     await page.waitForFunction(
-      (sel) => document.querySelector(sel)?.textContent === 'Play',
-      id('preview-play'),
-      {
-        timeout: 5000,
-      },
+      ([play, css]) =>
+        document.querySelector(play)?.textContent === 'Play' &&
+        document.querySelector(css)?.getAnimations().length === 0,
+      [id('preview-play'), id('preview-css')],
+      { timeout: 5000 },
     );
-    const { ours, css } = await page
-      .evaluate(
-        ([a, b]) =>
-          [a, b].map((sel) => {
-            const el = document.querySelector(sel);
-            return el ? new DOMMatrixReadOnly(getComputedStyle(el).transform).m41 : Number.NaN;
-          }),
-        [id('preview-casteljau'), id('preview-css')],
-      )
-      .then(([o, c]) => ({ ours: o, css: c }));
+    const [ours, css] = await page.evaluate(
+      (sels) =>
+        sels.map((sel) => {
+          const el = document.querySelector(sel);
+          return el ? new DOMMatrixReadOnly(getComputedStyle(el).transform).m41 : Number.NaN;
+        }),
+      [id('preview-casteljau'), id('preview-css')],
+    );
     expect(ours).toBe(300);
     expect(css).toBe(300);
+  });
+
+  it('a preset click loads it: a stand-in loads its handles', async () => {
+    await page.locator(id('preset-easeOutBack')).click();
+    expect(await text('css-text')).toBe('cubic-bezier(0.34, 1.56, 0.64, 1)');
+    expect(await page.locator(id('y1')).inputValue()).toBe('1.56');
+    expect(await text('easing-origin')).toBe('loaded from: easeOutBack');
+    expect(await page.locator(id('preset-easeOutBack')).getAttribute('aria-pressed')).toBe('true');
+  });
+
+  it('a formula preset loads as linear(), with its point count, error and cubic-bezier fit', async () => {
+    await page.locator(id('preset-elasticOut')).click();
+    expect(await text('easing-origin')).toBe('loaded from: elasticOut');
+    const css = await text('css-text');
+    expect(css).toMatch(/^linear\(0, .*, 1\)$/);
+    expect(await text('preset-linear')).toBe(css);
+    const points = Number(await text('preset-points'));
+    expect(points).toBe(css.split(',').length);
+    const error = Number(await text('preset-error'));
+    expect(error, `linear() error ${error} at accuracy 1e-3`).toBeLessThanOrEqual(1e-3);
+    expect(error).toBeGreaterThan(0);
+    // A coarser accuracy: fewer points, a larger error still within it.
+    await page.locator(id('preset-accuracy')).fill('-2');
+    const coarse = Number(await text('preset-points'));
+    const coarseError = Number(await text('preset-error'));
+    expect(coarse).toBeLessThan(points);
+    expect(coarseError, `linear() error ${coarseError} at accuracy 1e-2`).toBeLessThanOrEqual(1e-2);
+    expect(await text('css-text')).toBe(await text('preset-linear'));
+    await page.waitForFunction(
+      (sel) => /^cubic-bezier\(/.test(document.querySelector(sel)?.textContent ?? ''),
+      id('preset-fit'),
+    );
+    expect(await text('preset-fit-error')).toMatch(/^max error \d\.\d\de[-+]\d+$/);
+  });
+
+  it('the spring preset sets the preview duration to its settling time', async () => {
+    await page.locator(id('preset-spring')).click();
+    expect(await text('easing-origin')).toBe('loaded from: spring');
+    const duration = Number(await page.locator(id('preview-duration')).inputValue());
+    expect(duration).toBeGreaterThan(1000);
+    expect(duration).toBeLessThan(1500); // spring() settles in about 1270 ms
+  });
+
+  it('the timing panel: both boxes agree along the bar and the readout follows computeTiming', async () => {
+    await paste('ease-in');
+    const readAt = (t: number) =>
+      page.evaluate(
+        ({ t, scrubSel, a, b, r }) => {
+          const scrub = document.querySelector<HTMLInputElement>(scrubSel);
+          if (!scrub) throw new Error('no timing scrubber');
+          scrub.value = String(t);
+          scrub.dispatchEvent(new Event('input', { bubbles: true }));
+          const tx = (sel: string) => {
+            const el = document.querySelector(sel);
+            if (!el) throw new Error(`no ${sel}`);
+            const m = getComputedStyle(el).transform;
+            return m === 'none' ? 0 : new DOMMatrixReadOnly(m).m41;
+          };
+          return { ours: tx(a), wa: tx(b), readout: document.querySelector(r)?.textContent ?? '' };
+        },
+        {
+          t,
+          scrubSel: id('timing-scrub'),
+          a: id('timing-casteljau'),
+          b: id('timing-waapi'),
+          r: id('timing-readout'),
+        },
+      );
+    // Defaults: delay 200, duration 800, 2 iterations alternate, endDelay 200, fill both.
+    const expected: [number, string][] = [
+      [100, 'phase before · iteration 0'],
+      [600, 'phase active · iteration 0'],
+      [1400, 'phase active · iteration 1'],
+      [1900, 'phase after · iteration 1'],
+    ];
+    for (const [t, phase] of expected) {
+      const { ours, wa, readout } = await readAt(t);
+      expect(readout).toContain(phase);
+      expect(
+        Math.abs(ours - wa),
+        `t=${t}: casteljau ${ours}px, element.animate ${wa}px`,
+      ).toBeLessThanOrEqual(0.5);
+    }
+    // Alternate: at 600 ms (progress x = 0.5 forwards) and 1400 ms (x = 0.5 backwards) alike.
+    const a = await readAt(600);
+    const b = await readAt(1400);
+    expect(Math.abs(a.ours - b.ours)).toBeLessThan(1e-6);
+    await page.locator(id('timing-iterations')).fill('-1');
+    await page.locator(id('timing-iterations')).dispatchEvent('change');
+    expect(await text('timing-error')).toMatch(/iterations/);
+    await page.locator(id('timing-iterations')).fill('2');
+    await page.locator(id('timing-iterations')).dispatchEvent('change');
+    expect(await text('timing-error')).toBe('');
   });
 
   it('has logged no console error or warning', () => {
