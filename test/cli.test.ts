@@ -67,7 +67,7 @@ describe('casteljau CLI', () => {
       '5',
     );
     expect(r.status).toBe(0);
-    expect(r.out[1]).toMatch(/^1\.79769e\+308 \|/);
+    expect(r.out[1]).toMatch(/^ 1\.79769e\+308 \|/);
     expect(r.out[5]).toMatch(/^-1\.79769e\+308 \|\*/);
   });
 
