@@ -17,4 +17,7 @@ export default defineConfig({
   sourcemap: false,
   target: 'es2022',
   treeshake: true,
+  // One shared chunk per module in both formats, so the easing registry (a WeakMap) exists once
+  // even when a CJS user requires several entry points.
+  splitting: true,
 });
