@@ -238,20 +238,29 @@ function measure(c: Contender, n: number): Result {
   c.setup(objects);
   const create = ((now() - c0) * 1e6) / n;
   let t = T0;
-  for (let f = 0; f < 30; f++) c.frame((t += DT));
+  for (let f = 0; f < 30; f++) {
+    t += DT;
+    c.frame(t);
+  }
   // Timing: rounds of frames; keep the best round.
   const framesPerRound = Math.max(5, Math.min(600, Math.round(3e6 / n)));
   let best = Number.POSITIVE_INFINITY;
   for (let round = 0; round < 5; round++) {
     const r0 = now();
-    for (let f = 0; f < framesPerRound; f++) c.frame((t += DT));
+    for (let f = 0; f < framesPerRound; f++) {
+      t += DT;
+      c.frame(t);
+    }
     best = Math.min(best, (now() - r0) / framesPerRound);
   }
   // Allocation: heapUsed across frames after a full GC.
   gc();
   const frames = Math.max(5, Math.min(200, Math.round(2e6 / n)));
   const h0 = process.memoryUsage().heapUsed;
-  for (let f = 0; f < frames; f++) c.frame((t += DT));
+  for (let f = 0; f < frames; f++) {
+    t += DT;
+    c.frame(t);
+  }
   const h1 = process.memoryUsage().heapUsed;
   const perFrame = (h1 - h0) / frames;
   const bytes = h1 < h0 ? 'gc' : perFrame < 1 ? '0' : perFrame.toFixed(0);
@@ -286,7 +295,10 @@ function batchVsFloor(n: number): { batch: number; floor: number; error: number 
   let t = T0;
   for (let round = 0; round < 7; round++) {
     let r0 = now();
-    for (let f = 0; f < frames; f++) batch.update((t += DT));
+    for (let f = 0; f < frames; f++) {
+      t += DT;
+      batch.update(t);
+    }
     bestBatch = Math.min(bestBatch, (now() - r0) / frames);
     r0 = now();
     for (let f = 0; f < frames; f++) floorFrame(t);
@@ -310,8 +322,10 @@ function releaseCheck(): { before: number; after: number } {
   for (let i = 0; i < 1_000_000; i++) {
     const a = s.animate(target, { x: [0, 1] }, { duration: 10 });
     a.onComplete = () => {};
-    s.tick((t += 16));
-    s.tick((t += 16));
+    t += 16;
+    s.tick(t);
+    t += 16;
+    s.tick(t);
   }
   gc();
   const after = process.memoryUsage().heapUsed;
