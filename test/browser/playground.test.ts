@@ -4,7 +4,7 @@
  * `data-testid`s the way a user would (mouse, keyboard, typing).
  */
 import type { Browser, Page } from 'playwright-core';
-import { afterAll, beforeAll, expect, it } from 'vitest';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { buildAndServe, type ServedPlayground } from '../../playground/serve.mjs';
 import { describeBrowser, launchChromium } from './chromium';
 
@@ -297,6 +297,143 @@ describeBrowser('playground', () => {
     await page.locator(id('timing-iterations')).fill('2');
     await page.locator(id('timing-iterations')).dispatchEvent('change');
     expect(await text('timing-error')).toBe('');
+  });
+
+  describe('paths', () => {
+    type P = { x: number; y: number };
+    const segments = async (): Promise<P[][]> =>
+      JSON.parse((await page.locator(id('path-canvas')).getAttribute('data-segments')) ?? '[]');
+    /** A dense polyline of the segments (independent of casteljau's arc length): points and cumulative lengths. */
+    const polyline = (segs: P[][]) => {
+      const pts: P[] = [];
+      const n = 4000;
+      for (const [a, b, c, d] of segs) {
+        for (let i = pts.length === 0 ? 0 : 1; i <= n; i++) {
+          const t = i / n;
+          const u = 1 - t;
+          pts.push({
+            x: u * u * u * a.x + 3 * u * u * t * b.x + 3 * u * t * t * c.x + t * t * t * d.x,
+            y: u * u * u * a.y + 3 * u * u * t * b.y + 3 * u * t * t * c.y + t * t * t * d.y,
+          });
+        }
+      }
+      const cum = [0];
+      for (let i = 1; i < pts.length; i++) {
+        cum.push(cum[i - 1] + Math.hypot(pts[i].x - pts[i - 1].x, pts[i].y - pts[i - 1].y));
+      }
+      return { pts, cum };
+    };
+    /** Distance along the polyline of its vertex nearest to q. */
+    const distanceOf = (line: { pts: P[]; cum: number[] }, q: P) => {
+      let best = 0;
+      let bestD = Number.POSITIVE_INFINITY;
+      line.pts.forEach((p, i) => {
+        const d = Math.hypot(p.x - q.x, p.y - q.y);
+        if (d < bestD) {
+          bestD = d;
+          best = i;
+        }
+      });
+      expect(bestD, `marker (${q.x}, ${q.y}) is ${bestD} px off the path`).toBeLessThan(0.1);
+      return line.cum[best];
+    };
+    const markersAt = (x: number) =>
+      page.evaluate(
+        ({ x, scrubSel, a, b }) => {
+          const scrub = document.querySelector<HTMLInputElement>(scrubSel);
+          if (!scrub) throw new Error('no path scrubber');
+          scrub.value = String(x);
+          scrub.dispatchEvent(new Event('input', { bubbles: true }));
+          const at = (sel: string) => {
+            const el = document.querySelector(sel);
+            return { x: Number(el?.getAttribute('cx')), y: Number(el?.getAttribute('cy')) };
+          };
+          return { speed: at(a), raw: at(b) };
+        },
+        { x, scrubSel: id('path-scrub'), a: id('path-marker-speed'), b: id('path-marker-t') },
+      );
+    /** Clicks at canvas coordinates q, mapped to the screen by the SVG's own transform. */
+    const clickAt = async (q: P) => {
+      const at = await page.evaluate(
+        ({ q, sel }) => {
+          const svg = document.querySelector<SVGSVGElement>(sel);
+          const m = svg?.getScreenCTM();
+          if (!m) throw new Error('no path canvas');
+          const p = new DOMPoint(q.x, q.y).matrixTransform(m);
+          return { x: p.x, y: p.y };
+        },
+        { q, sel: id('path-canvas') },
+      );
+      await page.mouse.click(at.x, at.y);
+    };
+    const placed: P[] = [
+      { x: 40, y: 280 },
+      { x: 90, y: 230 },
+      { x: 420, y: 50 },
+      { x: 600, y: 270 },
+    ];
+
+    it('adding four points creates a path; the constant-speed marker moves by equal arc lengths', async () => {
+      await page.locator(id('path-clear')).click();
+      expect(await segments()).toEqual([]);
+      for (const q of placed) await clickAt(q);
+      const segs = await segments();
+      expect(segs.length).toBe(3);
+      expect(segs.map((s) => s[0])).toEqual(placed.slice(0, 3));
+      expect(segs[2][3]).toEqual(placed[3]);
+      const code = await text('path-code');
+      expect(code).toContain('catmullRom(points, { alpha: 0.5 })');
+      for (const q of placed) expect(code).toContain(`{ x: ${q.x}, y: ${q.y} }`);
+
+      const line = polyline(segs);
+      const length = line.cum[line.cum.length - 1];
+      const speed: number[] = [];
+      const raw: number[] = [];
+      for (let k = 0; k < 10; k++) {
+        const m = await markersAt(k / 10);
+        speed.push(distanceOf(line, m.speed));
+        raw.push(distanceOf(line, m.raw));
+      }
+      const rows: string[] = [];
+      let rawWorst = 0;
+      for (let k = 1; k < 10; k++) {
+        const step = speed[k] - speed[k - 1];
+        if (Math.abs(step - length / 10) > 0.5) {
+          rows.push(`step ${k}: ${step} px, expected ${length / 10} ± 0.5`);
+        }
+        rawWorst = Math.max(rawWorst, Math.abs(raw[k] - raw[k - 1] - length / 10));
+      }
+      expect(rows).toEqual([]);
+      // The raw-t marker does not move evenly on these unevenly spaced points.
+      expect(rawWorst).toBeGreaterThan(20);
+    });
+
+    it('natural spline and hand-edited (mirrored) handles', async () => {
+      const before = await segments();
+      await page.locator(id('path-kind')).selectOption('natural');
+      expect(await text('path-code')).toContain('naturalSpline(points)');
+      expect(await segments()).not.toEqual(before);
+
+      await page.locator(id('path-kind')).selectOption('hand');
+      await page.locator(id('path-mode')).selectOption('mirrored');
+      const handle = page.locator('.path-handle[data-knot="1"][data-side="out"]');
+      const box = await handle.boundingBox();
+      if (!box) throw new Error('no handle');
+      await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+      await page.mouse.down();
+      await page.mouse.move(box.x + 40, box.y - 30, { steps: 3 });
+      await page.mouse.up();
+      const segs = await segments();
+      const k = segs[1][0];
+      const out = segs[1][1];
+      const into = segs[0][2];
+      expect(Math.abs(out.x + into.x - 2 * k.x) + Math.abs(out.y + into.y - 2 * k.y)).toBeLessThan(
+        1e-9,
+      );
+      expect(await text('path-code')).toContain(
+        "modes: ['mirrored', 'mirrored', 'mirrored', 'mirrored']",
+      );
+    });
   });
 
   it('has logged no console error or warning', () => {
