@@ -182,6 +182,22 @@ function enter(c: Cursor, at: number): void {
   if (++c.depth > MAX_DEPTH) c.fail(`math expressions nest deeper than ${MAX_DEPTH}`, at);
 }
 
+/**
+ * The percent hint of CSS typed arithmetic: when a type mixes percentages and lengths, Blink
+ * resolves it with the percentage counted as a length of the same raw value
+ * (`calc(53% / 1px)` is the number 53, `calc(50% * 1px / 1px)` stays 50%).
+ */
+function percentAsLength(t: CssType): CssType {
+  return [t[0] + t[5], t[1], t[2], t[3], t[4], 0];
+}
+
+/** Equal types, or equal once the percent hint applies; returns the common type. */
+function unify(a: CssType, b: CssType): CssType | undefined {
+  if (sameType(a, b)) return a;
+  const fa = percentAsLength(a);
+  return sameType(fa, percentAsLength(b)) ? fa : undefined;
+}
+
 function product(c: Cursor): Typed {
   let left = leaf(c);
   for (;;) {
@@ -219,11 +235,12 @@ function sum(c: Cursor): Typed {
     c.i++;
     const rightStart = peek(c).start;
     const right = product(c);
-    if (!sameType(left.type, right.type)) {
+    const type = unify(left.type, right.type);
+    if (type === undefined) {
       c.fail(`cannot add ${describeType(left.type)} and ${describeType(right.type)}`, rightStart);
     }
     const value = t.value === '+' ? left.value + right.value : left.value - right.value;
-    left = { value, type: left.type, font: left.font || right.font };
+    left = { value, type, font: left.font || right.font };
   }
 }
 
@@ -495,4 +512,6 @@ export function mathValue(c: Cursor): Typed {
   return { value, type: r.type, font: r.font };
 }
 
-export const isType = (t: Typed, type: CssType): boolean => sameType(t.type, type);
+/** Whether a result has `type`, directly or once the percent hint applies. */
+export const isType = (t: Typed, type: CssType): boolean =>
+  sameType(t.type, type) || sameType(percentAsLength(t.type), type);

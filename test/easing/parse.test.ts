@@ -15,11 +15,9 @@ const probe = JSON.parse(
 
 /**
  * Strings Chromium accepts that parseEasing rejects on purpose: units whose value depends on the
- * page (font metrics, viewport, container) and Blink's cancelling of a length against a
- * percentage. Every other probe entry must match Chromium exactly.
+ * page (font metrics, viewport, container). Every other probe entry must match Chromium.
  */
-const KNOWN_GAPS =
-  /\d(ex|ch|lh|cap|ic|rlh|rex|vw|vh|svw|dvh|vmin|cqw)\b|1px \/ 1%|1% \/ 1px|100 \* 1px \/ 1%/;
+const KNOWN_GAPS = /\d(ex|ch|lh|cap|ic|rlh|rex|vw|vh|svw|dvh|vmin|cqw)\b/;
 
 /**
  * Trigonometric and other transcendental functions go through Math.sin etc. instead of the C
