@@ -101,7 +101,15 @@ function withTimeToleranceOnly(
     rules,
   );
   const ci = calculateCurrentIteration(r.phase, iterations, op, sip, rules);
-  const forwards = isCurrentDirectionForwards(ci, timing.direction, rules);
+  // A sample can carry two documented differences at once: a sub-microsecond iteration that
+  // also reaches an infinite iteration in alternate-reverse takes Chromium's direction rule.
+  const infiniteReverse =
+    ci === Number.POSITIVE_INFINITY && timing.direction === 'alternate-reverse';
+  const forwards = isCurrentDirectionForwards(
+    ci,
+    timing.direction,
+    infiniteReverse ? { ...rules, chromium: true } : rules,
+  );
   const dp = calculateDirectedProgress(sip, forwards);
   return [calculateTransformedProgress(r.phase, dp, forwards, timing.easing, rules), ci];
 }
