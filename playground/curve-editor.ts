@@ -282,6 +282,11 @@ export function curveEditor(store: Store): HTMLElement {
   store.subscribe((state, previous) => {
     if (state.easing === previous.easing) return;
     copied.textContent = '';
+    if (state.easing.origin !== 'paste' && document.activeElement !== paste) {
+      paste.value = '';
+      error.textContent = '';
+      paste.removeAttribute('aria-invalid');
+    }
     if (dragging) draw(state.easing);
     else redraw();
   });
