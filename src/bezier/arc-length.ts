@@ -169,8 +169,9 @@ interface Refiner {
   relTol: number;
   invTol: number;
   b: Builder;
-  /** Stack of end kinematics, three numbers per level. */
+  /** Stack of end kinematics, three numbers per entry; `top` is the next free slot. */
   kin: number[];
+  top: number;
 }
 
 /**
@@ -216,11 +217,12 @@ function refine(
     push(r.b, i, s0, ds, ta, dt, flag);
     return ds;
   }
-  const km = kin.length;
+  const km = r.top;
+  r.top += 3;
   kinematics(f, i, split, kin, km);
   const left = refine(r, ta, split, A, ka, km, s0, depth + 1);
   const right = refine(r, split, tb, B, km, kb, s0 + left, depth + 1);
-  kin.length = km;
+  r.top = km;
   return left + right;
 }
 
@@ -271,6 +273,7 @@ export function arcLength<P extends Point>(
   const segS = zeros(f.count + 1);
   const segFirst = zeros(f.count + 1);
   let total = 0;
+  const kin = zeros(3 * (MAX_DEPTH + 4));
   for (let i = 0; i < f.count; i++) {
     segS[i] = total;
     segFirst[i] = b.starts.length;
@@ -290,14 +293,21 @@ export function arcLength<P extends Point>(
       wholes.push(w);
       rough += w;
     }
-    const r: Refiner = { f, i, relTol: 0.5 * accuracy, invTol: 0.5 * accuracy * rough, b, kin: [] };
-    kinematics(f, i, cuts[0], r.kin, 0);
+    const r: Refiner = {
+      f,
+      i,
+      relTol: 0.5 * accuracy,
+      invTol: 0.5 * accuracy * rough,
+      b,
+      kin,
+      top: 6,
+    };
+    kinematics(f, i, cuts[0], kin, 0);
     for (let k = 0; k + 1 < cuts.length; k++) {
-      // kin holds the start of this cut at 3k' … keep only the current start and end on the stack.
-      kinematics(f, i, cuts[k + 1], r.kin, 3);
+      // Slots 0 and 3 hold this cut's start and end; refinement pushes above them.
+      kinematics(f, i, cuts[k + 1], kin, 3);
       total += refine(r, cuts[k], cuts[k + 1], wholes[k], 0, 3, total, 0);
-      for (let j = 0; j < 3; j++) r.kin[j] = r.kin[3 + j];
-      r.kin.length = 3;
+      for (let j = 0; j < 3; j++) kin[j] = kin[3 + j];
     }
   }
   segS[f.count] = total;
@@ -313,80 +323,132 @@ function makeTable<P extends Point>(
   segFirst: number[],
   accuracy: number,
 ): ArcLength<P> {
-  const N = b.starts.length;
-  const starts = Array.from(b.starts);
-  const inv = Array.from(b.inv);
-  const T0 = Array.from(b.t0);
-  const DT = Array.from(b.dt);
-  const coef = Array.from(b.coef);
-  const seg = Array.from(b.seg);
-  const flag = Array.from(b.flag);
-  const { dim, count, closed, ctrl, off, deg, hod, hoff } = f;
-  // Bucket k holds the interval containing s = k·L/G: a lookup is one division and a short walk.
-  const G = Math.max(N, 1);
-  const bucket = zeros(G);
-  for (let k = 0, i = 0; k < G; k++) {
-    const s = (k * L) / G;
-    while (i + 1 < N && starts[i + 1] <= s) i++;
-    bucket[k] = i;
-  }
-  const scaleG = L > 0 ? G / L : 0;
-  const newtonTol = 0.25 * accuracy * L;
-  const p3 = zeros(3);
-  const lastSeg = count - 1;
+  return new ArcTable<P>(f, b, L, segS, segFirst, accuracy);
+}
 
-  function wrap(s: number, fn: string): number {
+const p3 = zeros(3);
+
+/** The table behind {@link arcLength}: state lives here, methods on the prototype. */
+class ArcTable<P extends Point> implements ArcLength<P> {
+  readonly length: number;
+  readonly segments: number;
+  readonly closed: boolean;
+  readonly dimension: 2 | 3;
+  readonly intervals: number;
+  readonly #f: Flat;
+  readonly #starts: number[];
+  readonly #inv: number[];
+  readonly #t0: number[];
+  readonly #dt: number[];
+  readonly #coef: number[];
+  readonly #seg: number[];
+  readonly #flag: number[];
+  readonly #segS: number[];
+  readonly #segFirst: number[];
+  readonly #bucket: number[];
+  readonly #scaleG: number;
+  readonly #newtonTol: number;
+  /** Result of the last `locate`: segment and local t. */
+  #locSeg = 0;
+  #locT = 0;
+
+  constructor(
+    f: Flat,
+    b: Builder,
+    L: number,
+    segS: number[],
+    segFirst: number[],
+    accuracy: number,
+  ) {
+    const N = b.starts.length;
+    this.length = L;
+    this.segments = f.count;
+    this.closed = f.closed;
+    this.dimension = f.dim;
+    this.intervals = N;
+    this.#f = f;
+    this.#starts = b.starts;
+    this.#inv = b.inv;
+    this.#t0 = b.t0;
+    this.#dt = b.dt;
+    this.#coef = b.coef;
+    this.#seg = b.seg;
+    this.#flag = b.flag;
+    this.#segS = segS;
+    this.#segFirst = segFirst;
+    // Bucket k holds the interval containing s = k·L/G: a lookup is one multiply and a short walk.
+    const G = Math.max(N, 1);
+    const bucket = zeros(G);
+    for (let k = 0, i = 0; k < G; k++) {
+      const s = (k * L) / G;
+      while (i + 1 < N && b.starts[i + 1] <= s) i++;
+      bucket[k] = i;
+    }
+    this.#bucket = bucket;
+    this.#scaleG = L > 0 ? G / L : 0;
+    this.#newtonTol = 0.25 * accuracy * L;
+  }
+
+  #wrap(s: number, fn: string): number {
+    const L = this.length;
     if (!(s - s === 0)) rangeError(fn, 's', 'a finite number', s);
     if (s > 0 && s < L) return s;
-    if (!closed || !(L > 0)) return s <= 0 ? 0 : L;
+    if (!this.closed || !(L > 0)) return s <= 0 ? 0 : L;
     const r = s % L;
     return r < 0 ? r + L : r === 0 && s > 0 ? L : r;
   }
 
-  function find(s: number): number {
-    let k = Math.floor(s * scaleG);
+  /** Sets #locSeg/#locT to the segment and local t at the (wrapped) distance s. */
+  #locate(s: number): void {
+    const N = this.intervals;
+    if (s <= 0 || N === 0) {
+      this.#locSeg = 0;
+      this.#locT = 0;
+      return;
+    }
+    if (s >= this.length) {
+      this.#locSeg = this.segments - 1;
+      this.#locT = 1;
+      return;
+    }
+    const starts = this.#starts;
+    const G = this.#bucket.length;
+    let k = Math.floor(s * this.#scaleG);
     if (k >= G) k = G - 1;
-    let i = bucket[k];
+    let i = this.#bucket[k];
     while (i + 1 < N && starts[i + 1] <= s) i++;
-    return i;
-  }
-
-  /** Local parameter of interval i at distance s (Newton in the bracket on marked intervals). */
-  function localT(i: number, s: number): number {
-    let u = (s - starts[i]) * inv[i];
+    this.#locSeg = this.#seg[i];
+    let u = (s - starts[i]) * this.#inv[i];
     if (u < 0) u = 0;
     else if (u > 1) u = 1;
-    const t0 = T0[i];
-    const dt = DT[i];
-    const fl = flag[i];
+    const t0 = this.#t0[i];
+    const dt = this.#dt[i];
+    const fl = this.#flag[i];
     if (fl === 0) {
-      const tau = horner(coef, K * i, u);
-      return tau <= 0 ? t0 : tau >= 1 ? t0 + dt : t0 + dt * tau;
+      const tau = horner(this.#coef, K * i, u);
+      this.#locT = tau <= 0 ? t0 : tau >= 1 ? t0 + dt : t0 + dt * tau;
+      return;
     }
     // s grows like (t − t_cusp)² next to a zero speed: start from that shape.
     const guess = fl === 1 ? Math.sqrt(u) : fl === 2 ? 1 - Math.sqrt(1 - u) : u;
-    return newton(seg[i], t0, dt, starts[i], s, t0 + dt * guess);
+    this.#locT = this.#newton(this.#locSeg, t0, dt, starts[i], s, t0 + dt * guess);
   }
 
-  function newton(
-    si: number,
-    t0: number,
-    dt: number,
-    s0: number,
-    s: number,
-    guess: number,
-  ): number {
+  /** Newton's method on s(t) = s0 + ∫ |B′| − s, kept inside [t0, t0 + dt] (bisection fallback). */
+  #newton(si: number, t0: number, dt: number, s0: number, s: number, guess: number): number {
+    const f = this.#f;
+    const tol = this.#newtonTol;
     let lo = t0;
     let hi = t0 + dt;
     let t = guess;
-    const m = Math.max(deg[si] - 1, 0);
-    const ho = hoff[si];
+    const m = Math.max(f.deg[si] - 1, 0);
+    const ho = f.hoff[si];
     for (let it = 0; it < 60; it++) {
       const e = s0 + gl4(f, si, t0, t) - s;
-      if (e <= newtonTol && e >= -newtonTol) return t;
+      if (e <= tol && e >= -tol) return t;
       if (e > 0) hi = t;
       else lo = t;
-      const v = speedAt(hod, ho, m, t);
+      const v = speedAt(f.hod, ho, m, t);
       let next = v > 0 ? t - e / v : lo - 1;
       if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
       t = next;
@@ -395,76 +457,54 @@ function makeTable<P extends Point>(
     return t;
   }
 
-  function evalAt(si: number, t: number, out: number[]) {
-    evalFlat(ctrl, off[si], deg[si], t, out);
+  #output(out: Mutable<P> | undefined, x: number, y: number, z: number): P {
+    if (out === undefined) return makePoint<P>(this.dimension, x, y, z);
+    return writePoint(out as unknown as P, this.dimension, x, y, z);
   }
 
-  /** Segment and local t of distance s (already wrapped), into locSeg/locT. */
-  let locSeg = 0;
-  let locT = 0;
-  function locate(s: number) {
-    if (s <= 0 || N === 0) {
-      locSeg = 0;
-      locT = 0;
-      return;
+  tAt(s: number): number {
+    this.#locate(this.#wrap(s, 'arcLength(…).tAt'));
+    return this.#locSeg + this.#locT;
+  }
+
+  sAt(t: number): number {
+    const count = this.segments;
+    if (!(t - t === 0)) rangeError('arcLength(…).sAt', 't', 'a finite number', t);
+    if (t < 0 || t > count) rangeError('arcLength(…).sAt', 't', `a number in [0, ${count}]`, t);
+    const si = t >= count ? count - 1 : Math.floor(t);
+    const lt = t - si;
+    if (lt >= 1) return this.#segS[si + 1];
+    const T0 = this.#t0;
+    let lo = this.#segFirst[si];
+    let hi = this.#segFirst[si + 1] - 1;
+    if (hi < lo) return this.#segS[si];
+    while (lo < hi) {
+      const mid = (lo + hi + 1) >> 1;
+      if (T0[mid] <= lt) lo = mid;
+      else hi = mid - 1;
     }
-    if (s >= L) {
-      locSeg = lastSeg;
-      locT = 1;
-      return;
+    return this.#starts[lo] + gl4(this.#f, si, T0[lo], Math.max(lt, T0[lo]));
+  }
+
+  pointAt(s: number, out?: Mutable<P>): P {
+    this.#locate(this.#wrap(s, 'arcLength(…).pointAt'));
+    const f = this.#f;
+    const si = this.#locSeg;
+    evalFlat(f.ctrl, f.off[si], f.deg[si], this.#locT, p3);
+    return this.#output(out, p3[0], p3[1], p3[2]);
+  }
+
+  tangentAt(s: number, out?: Mutable<P>): P {
+    this.#locate(this.#wrap(s, 'arcLength(…).tangentAt'));
+    const f = this.#f;
+    const si = this.#locSeg;
+    const n = f.deg[si];
+    evalFlat(f.hod, f.hoff[si], Math.max(n - 1, 0), this.#locT, p3);
+    const v = Math.sqrt(p3[0] * p3[0] + p3[1] * p3[1] + p3[2] * p3[2]);
+    if (v > 0 && v * 1e12 > this.#segS[si + 1] - this.#segS[si]) {
+      return this.#output(out, p3[0] / v, p3[1] / v, p3[2] / v);
     }
-    const i = find(s);
-    locSeg = seg[i];
-    locT = localT(i, s);
+    unitTangentFlat(f.ctrl.slice(f.off[si], f.off[si] + 3 * (n + 1)), n, this.#locT, p3);
+    return this.#output(out, p3[0], p3[1], p3[2]);
   }
-
-  function output(out: Mutable<P> | undefined, x: number, y: number, z: number): P {
-    if (out === undefined) return makePoint<P>(dim, x, y, z);
-    return writePoint(out as unknown as P, dim, x, y, z);
-  }
-
-  return {
-    length: L,
-    segments: count,
-    closed,
-    dimension: dim,
-    intervals: N,
-    tAt(s: number): number {
-      locate(wrap(s, 'arcLength(…).tAt'));
-      return locSeg + locT;
-    },
-    sAt(t: number): number {
-      if (!(t - t === 0)) rangeError('arcLength(…).sAt', 't', 'a finite number', t);
-      if (t < 0 || t > count) rangeError('arcLength(…).sAt', 't', `a number in [0, ${count}]`, t);
-      const si = t >= count ? lastSeg : Math.floor(t);
-      const lt = t - si;
-      if (lt >= 1) return segS[si + 1];
-      let lo = segFirst[si];
-      let hi = segFirst[si + 1] - 1;
-      if (hi < lo) return segS[si];
-      while (lo < hi) {
-        const mid = (lo + hi + 1) >> 1;
-        if (T0[mid] <= lt) lo = mid;
-        else hi = mid - 1;
-      }
-      return starts[lo] + gl4(f, si, T0[lo], Math.max(lt, T0[lo]));
-    },
-    pointAt(s: number, out?: Mutable<P>): P {
-      locate(wrap(s, 'arcLength(…).pointAt'));
-      evalAt(locSeg, locT, p3);
-      return output(out, p3[0], p3[1], p3[2]);
-    },
-    tangentAt(s: number, out?: Mutable<P>): P {
-      locate(wrap(s, 'arcLength(…).tangentAt'));
-      const si = locSeg;
-      const n = deg[si];
-      evalFlat(hod, hoff[si], Math.max(n - 1, 0), locT, p3);
-      const v = Math.sqrt(p3[0] * p3[0] + p3[1] * p3[1] + p3[2] * p3[2]);
-      if (v > 0 && v * 1e12 > segS[si + 1] - segS[si]) {
-        return output(out, p3[0] / v, p3[1] / v, p3[2] / v);
-      }
-      unitTangentFlat(ctrl.slice(off[si], off[si] + 3 * (n + 1)), n, locT, p3);
-      return output(out, p3[0], p3[1], p3[2]);
-    },
-  };
 }

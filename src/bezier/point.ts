@@ -46,6 +46,63 @@ export function bernstein(n: number, i: number, t: number): number {
  * exactly. t ∈ [0, 1]. Throws TypeError/RangeError for a bad curve or t.
  */
 export function bezierPoint<P extends Point>(curve: Curve<P>, t: number): P {
+  if (Array.isArray(curve) && curve.length === 4 && t > 0 && t < 1) {
+    // Fast path for the common cubic: validate by the result. With 0 < t < 1 every Bernstein
+    // weight is positive (or underflows to 0, and 0·±Infinity = NaN), so a non-finite or missing
+    // coordinate makes the sum non-finite; then the full check below names the culprit.
+    const p0 = curve[0];
+    const p1 = curve[1];
+    const p2 = curve[2];
+    const p3 = curve[3];
+    if (
+      typeof p0 === 'object' &&
+      p0 !== null &&
+      typeof p1 === 'object' &&
+      p1 !== null &&
+      typeof p2 === 'object' &&
+      p2 !== null &&
+      typeof p3 === 'object' &&
+      p3 !== null
+    ) {
+      const s = 1 - t;
+      const a = s * s * s;
+      const b = 3 * s * s * t;
+      const c = 3 * s * t * t;
+      const d = t * t * t;
+      const x = a * p0.x + b * p1.x + c * p2.x + d * p3.x;
+      const y = a * p0.y + b * p1.y + c * p2.y + d * p3.y;
+      // typeof guards keep strings and null (which arithmetic would coerce) for the full check.
+      const numbers =
+        typeof p0.x === 'number' &&
+        typeof p1.x === 'number' &&
+        typeof p2.x === 'number' &&
+        typeof p3.x === 'number' &&
+        typeof p0.y === 'number' &&
+        typeof p1.y === 'number' &&
+        typeof p2.y === 'number' &&
+        typeof p3.y === 'number' &&
+        x - x === 0 &&
+        y - y === 0;
+      if (p0.z === undefined) {
+        if (numbers && p1.z === undefined && p2.z === undefined && p3.z === undefined) {
+          return { x, y } as unknown as P;
+        }
+      } else if (
+        numbers &&
+        typeof p0.z === 'number' &&
+        typeof p1.z === 'number' &&
+        typeof p2.z === 'number' &&
+        typeof p3.z === 'number'
+      ) {
+        const z = a * p0.z + b * p1.z + c * p2.z + d * p3.z;
+        if (z - z === 0) return { x, y, z } as unknown as P;
+      }
+    }
+  }
+  return bezierPointChecked(curve, t);
+}
+
+function bezierPointChecked<P extends Point>(curve: Curve<P>, t: number): P {
   const dim = curveDimension('bezierPoint', 'curve', curve, 1);
   checkUnit('bezierPoint', 't', t);
   const n = curve.length - 1;

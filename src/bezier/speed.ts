@@ -30,7 +30,22 @@ export function speedAt(h: number[], off: number, m: number, t: number): number 
 export function speedBreaks(f: Flat, i: number): number[] {
   const n = f.deg[i];
   const out = [0];
-  if (n >= 2) {
+  if (n === 3) {
+    // Cubic: B′·B″ has Bernstein coefficients (Q the hodograph, R = 2ΔQ the second one)
+    // Q₀·R₀, (2Q₁·R₀ + Q₀·R₁)/3, (Q₂·R₀ + 2Q₁·R₁)/3, Q₂·R₁.
+    const h = f.hod;
+    const o = f.hoff[i];
+    const r = f.hod2;
+    const p = f.h2off[i];
+    const q0r0 = h[o] * r[p] + h[o + 1] * r[p + 1] + h[o + 2] * r[p + 2];
+    const q0r1 = h[o] * r[p + 3] + h[o + 1] * r[p + 4] + h[o + 2] * r[p + 5];
+    const q1r0 = h[o + 3] * r[p] + h[o + 4] * r[p + 1] + h[o + 5] * r[p + 2];
+    const q1r1 = h[o + 3] * r[p + 3] + h[o + 4] * r[p + 4] + h[o + 5] * r[p + 5];
+    const q2r0 = h[o + 6] * r[p] + h[o + 7] * r[p + 1] + h[o + 8] * r[p + 2];
+    const q2r1 = h[o + 6] * r[p + 3] + h[o + 7] * r[p + 4] + h[o + 8] * r[p + 5];
+    const dot = [q0r0, (2 * q1r0 + q0r1) / 3, (q2r0 + 2 * q1r1) / 3, q2r1];
+    for (const t of bernsteinRoots(dot)) if (t > 1e-12 && t < 1 - 1e-12) out.push(t);
+  } else if (n >= 2) {
     const ho = f.hoff[i];
     const h2o = f.h2off[i];
     let dot: number[] | undefined;

@@ -28,15 +28,23 @@ export function solveQuadratic(a: number, b: number, c: number, out: number[] = 
   return out;
 }
 
+/** Scratch for De Casteljau evaluation (grown on demand; JS is single-threaded here). */
+const work: number[] = [];
+
 /** f(u) of a Bernstein polynomial with coefficients c on [0, 1] (De Casteljau). */
 export function bernsteinValue(c: ArrayLike<number>, u: number): number {
   const n = c.length - 1;
-  if (n === 0) return c[0];
-  const w = Array.from(c);
   const s = 1 - u;
+  if (n === 0) return c[0];
+  if (n === 1) return c[0] * s + c[1] * u;
+  if (n === 2) return s * s * c[0] + 2 * s * u * c[1] + u * u * c[2];
+  if (n === 3) return s * s * s * c[0] + 3 * s * s * u * c[1] + 3 * s * u * u * c[2] + u * u * u * c[3];
+  const w = work;
+  for (let i = 0; i <= n; i++) w[i] = c[i];
   for (let r = n; r > 0; r--) for (let i = 0; i < r; i++) w[i] = w[i] * s + w[i + 1] * u;
   return w[0];
 }
+
 
 /**
  * All roots in [0, 1] of the Bernstein polynomial with coefficients `c`, ascending, each to
@@ -96,7 +104,7 @@ function isolate(c: number[], a: number, b: number, scale: number, out: number[]
   }
   const left: number[] = c.slice();
   const right: number[] = c.slice();
-  const w = Array.from(c);
+  const w: number[] = c.slice();
   left[0] = w[0];
   right[n] = w[n];
   for (let r = n; r > 0; r--) {

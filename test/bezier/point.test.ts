@@ -166,3 +166,25 @@ describe('bezierPoint', () => {
     expect(asTwo.length).toBe(4);
   });
 });
+
+describe('bezierPoint fast path (cubics) validates like the general path', () => {
+  const bad = (q: unknown) => [{ x: 0, y: 0 }, q, { x: 2, y: 0 }, { x: 3, y: 0 }] as never;
+  it('rejects strings, null, missing and non-finite coordinates at interior t', () => {
+    expect(() => bezierPoint(bad({ x: '1', y: 0 }), 0.5)).toThrow(
+      /bezierPoint: curve\[1\]\.x must be a finite number/,
+    );
+    expect(() => bezierPoint(bad(null), 0.5)).toThrow(/bezierPoint: curve\[1\] must be a point/);
+    expect(() => bezierPoint(bad({ x: 1 }), 0.5)).toThrow(/curve\[1\]\.y/);
+    expect(() => bezierPoint(bad({ x: Number.POSITIVE_INFINITY, y: 0 }), 1e-200)).toThrow(
+      RangeError,
+    );
+    expect(() => bezierPoint(bad({ x: 1, y: 0, z: 1 }), 0.5)).toThrow(/mixed 2D and 3D/);
+    const c3 = [
+      { x: 0, y: 0, z: 0 },
+      { x: 1, y: 0, z: null },
+      { x: 2, y: 0, z: 0 },
+      { x: 3, y: 0, z: 0 },
+    ];
+    expect(() => bezierPoint(c3 as never, 0.5)).toThrow(TypeError);
+  });
+});
