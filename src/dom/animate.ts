@@ -155,6 +155,8 @@ interface ElementRecord {
   /** The inline `transform` before casteljau first wrote it. */
   transformBefore: string | undefined;
   transformDirty: boolean;
+  /** The last transform text casteljau wrote (undefined: none yet). */
+  transformWritten: string | undefined;
   readonly slots: Map<string, StyleSlot>;
   readonly dirtySlots: StyleSlot[];
   queued: boolean;
@@ -165,6 +167,8 @@ interface StyleSlot {
   value: string;
   owner: DomEffect | undefined;
   dirty: boolean;
+  /** The last text casteljau wrote (undefined: none yet). */
+  written: string | undefined;
 }
 
 const records = new WeakMap<AnimatableElement, ElementRecord>();
@@ -178,6 +182,7 @@ function recordOf(element: AnimatableElement): ElementRecord {
       owners: [],
       transformBefore: undefined,
       transformDirty: false,
+      transformWritten: undefined,
       slots: new Map(),
       dirtySlots: [],
       queued: false,
@@ -198,16 +203,25 @@ function flushRecord(r: ElementRecord): void {
   for (let i = 0; i < dirty.length; i++) {
     const slot = dirty[i] as StyleSlot;
     slot.dirty = false;
-    if (slot.value === '') style.removeProperty(slot.name);
-    else style.setProperty(slot.name, slot.value);
+    const value = slot.value;
+    // Text equal to what casteljau wrote last (a color that rounds the same) is not rewritten.
+    if (value === slot.written) continue;
+    slot.written = value;
+    // The CSSOM attribute (style['background-color'] = …) takes Chromium's fast generated
+    // setter; custom properties have none. Either way '' removes the declaration.
+    if (slot.name.startsWith('--')) {
+      if (value === '') style.removeProperty(slot.name);
+      else style.setProperty(slot.name, value);
+    } else (style as unknown as Record<string, string>)[slot.name] = value;
   }
   dirty.length = 0;
   if (r.transformDirty) {
     r.transformDirty = false;
     const before = r.transformBefore ?? '';
     const text = r.parts.used === 0 ? before : composeParts(r.parts);
-    if (text === '') style.removeProperty('transform');
-    else style.setProperty('transform', text);
+    if (text === r.transformWritten) return;
+    r.transformWritten = text;
+    style.transform = text;
   }
 }
 
@@ -404,7 +418,7 @@ export class DomEffect implements Effect {
       let slot = r.slots.get(track.name);
       if (!slot) {
         const value = r.element.style.getPropertyValue(track.name);
-        slot = { name: track.name, value, owner: undefined, dirty: false };
+        slot = { name: track.name, value, owner: undefined, dirty: false, written: undefined };
         r.slots.set(track.name, slot);
       }
       track.slot = slot;

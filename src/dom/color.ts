@@ -431,5 +431,37 @@ export function colorInterpolator(
       `colorInterpolator: space must be "srgb" or "oklab", got ${JSON.stringify(space)}`,
     );
   }
-  return (p) => colorToCss(mixColor(a, b, p, space));
+  if (space === 'oklab') return (p) => colorToCss(mixColor(a, b, p, space));
+  // sRGB, the per-frame path: mixColor and colorToCss inlined with no allocation, and the last
+  // text reused while the rounded color does not change (a slow fade writes the same text for
+  // many frames, and the DOM writer skips a write whose text is unchanged).
+  const ar = a.r * a.alpha;
+  const ag = a.g * a.alpha;
+  const ab = a.b * a.alpha;
+  const br = b.r * b.alpha;
+  const bg = b.g * b.alpha;
+  const bb = b.b * b.alpha;
+  let lastKey = Number.NaN;
+  let lastAlpha = Number.NaN;
+  let lastText = '';
+  return (p) => {
+    if (p === 0) return colorToCss(a);
+    if (p === 1) return colorToCss(b);
+    const q = 1 - p;
+    const alpha = clamp(a.alpha * q + b.alpha * p, 0, 1);
+    let key = 0;
+    if (alpha > 0) {
+      const r = round(clamp((ar * q + br * p) / alpha, 0, 255));
+      const g = round(clamp((ag * q + bg * p) / alpha, 0, 255));
+      const bl = round(clamp((ab * q + bb * p) / alpha, 0, 255));
+      key = (r << 16) | (g << 8) | bl;
+    }
+    if (key === lastKey && alpha === lastAlpha) return lastText;
+    lastKey = key;
+    lastAlpha = alpha;
+    lastText = colorToCss(
+      alpha > 0 ? { r: key >> 16, g: (key >> 8) & 255, b: key & 255, alpha } : { r: 0, g: 0, b: 0, alpha: 0 },
+    );
+    return lastText;
+  };
 }

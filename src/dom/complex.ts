@@ -3,7 +3,14 @@
  * properties…) interpolated piecewise: the text between them must match, every number is mixed
  * linearly, every color as `mixColor` does. Pure: no DOM global is touched.
  */
-import { type ColorSpace, colorToCss, mixColor, parseColor, type RgbaColor } from './color';
+import {
+  type ColorSpace,
+  colorInterpolator,
+  colorToCss,
+  mixColor,
+  parseColor,
+  type RgbaColor,
+} from './color';
 import { namedColor } from './named-colors';
 
 /**
@@ -117,6 +124,14 @@ export function complexInterpolator(
   const a = parseComplex(from);
   const b = parseComplex(to);
   if (!sameShape(a, b)) return (p) => (p < 0.5 ? from : to);
+  if (a.values.length === 1 && a.literals[0] === '' && a.literals[1] === '') {
+    const va = a.values[0] as number | RgbaColor;
+    const vb = b.values[0] as number | RgbaColor;
+    if (typeof va !== 'number') {
+      const color = colorInterpolator(va, vb as RgbaColor, space);
+      return (p) => (p === 0 ? from : p === 1 ? to : color(p));
+    }
+  }
   const literals = a.literals;
   const n = a.values.length;
   return (p) => {

@@ -18,7 +18,7 @@ function fakeElement(
   inline: Record<string, string> = {},
 ) {
   const values = new Map(Object.entries(inline));
-  const style = {
+  const methods = {
     setProperty(prop: string, value: string) {
       log.push(`write ${name} ${prop}`);
       values.set(prop, value);
@@ -32,6 +32,16 @@ function fakeElement(
       return values.get(prop) ?? '';
     },
   };
+  // Assigning a CSSOM attribute (style.transform = …, style['box-shadow'] = …) writes too; ''
+  // removes the declaration, as in a browser.
+  const style = new Proxy(methods, {
+    set(_target, prop: string, value: string) {
+      log.push(`write ${name} ${prop}`);
+      if (value === '') values.delete(prop);
+      else values.set(prop, value);
+      return true;
+    },
+  });
   const view = {
     getComputedStyle() {
       log.push(`read ${name}`);
