@@ -27,6 +27,8 @@ const FRAME_COUNT = 25;
 
 type Kind = 'catmull-rom' | 'natural' | 'hand';
 
+const TWEEN_IMPORT = "import { followPath, rafClock, Scheduler } from 'casteljau/tween';";
+
 const fmt = (p: Point2) => `{ x: ${round(p.x, 2)}, y: ${round(p.y, 2)} }`;
 
 export function pathsPanel(scheduler: Scheduler): HTMLElement {
@@ -159,7 +161,7 @@ export function pathsPanel(scheduler: Scheduler): HTMLElement {
     if (!p) return '// click at least two points';
     if (k === 'hand') {
       lines.push("import { path } from 'casteljau/bezier';");
-      lines.push("import { followPath } from 'casteljau/tween';", '');
+      lines.push(TWEEN_IMPORT, '');
       lines.push('const curve = path(');
       lines.push('  [');
       for (const seg of p.segments) lines.push(`    [${seg.map(fmt).join(', ')}],`);
@@ -172,7 +174,7 @@ export function pathsPanel(scheduler: Scheduler): HTMLElement {
       lines.push(
         `import { ${k === 'natural' ? 'naturalSpline' : 'catmullRom'} } from 'casteljau/bezier';`,
       );
-      lines.push("import { followPath } from 'casteljau/tween';", '');
+      lines.push(TWEEN_IMPORT, '');
       lines.push('const points = [');
       for (const q of points) lines.push(`  ${fmt(q)},`);
       lines.push('];');
@@ -184,7 +186,9 @@ export function pathsPanel(scheduler: Scheduler): HTMLElement {
     }
     lines.push(
       '',
-      '// constant speed along the curve, turning with it',
+      '// constant speed along the curve, turning with it (sprite: any { x, y, rotate } object)',
+      'const scheduler = new Scheduler({ clock: rafClock() });',
+      'const sprite = { x: 0, y: 0, rotate: 0 };',
       'scheduler.play(',
       `  followPath(sprite, curve, { duration: ${LOOP}, iterations: Infinity }, { rotate: 'auto' }),`,
       ');',
