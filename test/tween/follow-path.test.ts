@@ -237,3 +237,100 @@ describe('followPath', () => {
     expect(() => followPath({ x: 0, y: 0 }, line, -1)).toThrow(TypeError);
   });
 });
+
+describe('docs/dom.md examples', () => {
+  it('a camera rail: the camera rides 1.5 units above a looping track, easing in and out', () => {
+    const clock = manualClock();
+    const scheduler = new Scheduler({ clock });
+    const seen: { position: Point3; up: Point3; look: Point3 }[] = [];
+    const camera = {
+      set(position: Point3, up: Point3, look: Point3) {
+        seen.push({ position, up, look });
+      },
+    };
+
+    // --- example ---
+    const track: BezierPath<Point3> = {
+      segments: [
+        [
+          { x: 0, y: 0, z: 0 },
+          { x: 40, y: 0, z: 0 },
+          { x: 60, y: 0, z: 20 },
+          { x: 60, y: 30, z: 40 },
+        ],
+        [
+          { x: 60, y: 30, z: 40 },
+          { x: 60, y: 60, z: 60 },
+          { x: 0, y: 60, z: 60 },
+          { x: -20, y: 20, z: 30 },
+        ],
+      ],
+      closed: false,
+      modes: ['free', 'aligned', 'free'],
+    };
+    const rail = followPath(
+      (f) =>
+        camera.set(
+          { ...f.point },
+          { ...f.normal },
+          { x: f.point.x + f.tangent.x, y: f.point.y + f.tangent.y, z: f.point.z + f.tangent.z },
+        ),
+      track,
+      { duration: 8000, easing: 'ease-in-out', fill: 'forwards' },
+      { up: { x: 0, y: 1, z: 0 }, offset: { y: 1.5 } },
+    );
+    scheduler.play(rail);
+    // --- end ---
+
+    for (let t = 0; t <= 8000; t += 100) clock.set(t);
+    expect(seen.length).toBe(81);
+    const end = seen[80] as { position: Point3 };
+    const last = { x: -20, y: 20, z: 30 };
+    const dist = Math.hypot(
+      end.position.x - last.x,
+      end.position.y - last.y,
+      end.position.z - last.z,
+    );
+    expect(Math.abs(dist - 1.5), `end offset ${dist}`).toBeLessThan(1e-9);
+    // ease-in-out: slow at the ends, fast in the middle.
+    const step = (i: number) => {
+      const a = (seen[i] as { position: Point3 }).position;
+      const b = (seen[i + 1] as { position: Point3 }).position;
+      return Math.hypot(b.x - a.x, b.y - a.y, b.z - a.z);
+    };
+    expect(step(40)).toBeGreaterThan(5 * step(0));
+  });
+
+  it('a grenade arc: lobbed at 14 m/s, followed in physical time, exploding on landing', () => {
+    const clock = manualClock();
+    const scheduler = new Scheduler({ clock });
+    const grenade = { x: 0, y: 1.6, z: 0 };
+    let exploded: Point3 | undefined;
+
+    // --- example ---
+    const hand = { x: 0, y: 1.6, z: 0 };
+    const target = { x: 12, y: 0, z: -4 };
+    const arc = projectileArc(hand, target, { velocity: 14, gravity: 9.81 }); // the high lob
+    if (arc?.duration !== undefined) {
+      scheduler.play(
+        followPath(
+          grenade,
+          [...arc.curve],
+          { duration: arc.duration, fill: 'forwards' },
+          { by: 'parameter' },
+        ),
+        {
+          onComplete: () => {
+            exploded = { ...grenade };
+          },
+        },
+      );
+    }
+    // --- end ---
+
+    if (!arc?.duration) throw new Error('out of reach');
+    for (let t = 0; t < arc.duration + 50; t += 16) clock.set(t);
+    expect(exploded).toEqual(target);
+    expect(arc.apex.y).toBeGreaterThan(5);
+  });
+});
