@@ -263,10 +263,11 @@ export function timingPanel(store: Store, scheduler: Scheduler): HTMLElement {
   }
 
   function frame(): void {
-    if (!tween) return;
+    if (!tween || !wa) return;
     show(tween.currentTime ?? 0);
-    if (tween.playState === 'finished' || tween.playState === 'paused') stopLoop();
-    else loop = requestAnimationFrame(frame);
+    // The Web Animation leads (the tween waits for its start time): run while it runs.
+    if (wa.playState === 'running' || wa.pending) loop = requestAnimationFrame(frame);
+    else stopLoop();
   }
 
   /** Rebuilds both animations at local time `at`, held or playing. */
@@ -288,19 +289,30 @@ export function timingPanel(store: Store, scheduler: Scheduler): HTMLElement {
       webTiming,
     );
     wa.playbackRate = rate;
-    if (!run) {
-      tween.pause();
-      wa.pause();
-    }
+    // Both held at `at`; playing, the tween follows the Web Animation's start time once it is
+    // ready (the scheduler's clock is the document timeline, the Web Animation's timeline).
+    tween.pause();
     tween.currentTime = at;
+    if (!run) wa.pause();
     wa.currentTime = at;
-    if (run) {
-      play.textContent = 'Pause';
-      loop = requestAnimationFrame(frame);
-    } else {
-      scheduler.tick(frameTime());
-    }
+    scheduler.tick(frameTime());
     show(at);
+    if (!run) return;
+    play.textContent = 'Pause';
+    loop = requestAnimationFrame(frame);
+    const ours = tween;
+    const theirs = wa;
+    theirs.ready.then(
+      () => {
+        if (ours !== tween) return;
+        const start = theirs.startTime;
+        if (typeof start === 'number') ours.startTime = start;
+        else ours.play();
+      },
+      () => {
+        // Cancelled before it started: a newer build replaced it.
+      },
+    );
   }
 
   play.addEventListener('click', () => {
