@@ -107,7 +107,15 @@ const buildLoop = (): BuildLoop =>
     'for (let i = 0; i < out.length; i++) out[i] = make(curves[4 * i], curves[4 * i + 1], curves[4 * i + 2], curves[4 * i + 3]); return out.length;',
   ) as BuildLoop;
 
-const now = (): number => performance.now();
+/**
+ * CPU time of this process in ms (user + system). The machine is shared, so wall-clock time
+ * would count the time other processes hold the core; CPU time does not (cache and SMT
+ * contention still show as noise, hence several rounds and the median).
+ */
+const now = (): number => {
+  const u = process.cpuUsage();
+  return (u.user + u.system) / 1000;
+};
 const gc = (globalThis as { gc?: () => void }).gc;
 
 function median(values: number[]): number {
@@ -145,6 +153,8 @@ interface Row {
 }
 const rows: Row[] = [];
 const ROUNDS = Number(process.env.ROUNDS ?? 7);
+/** Constructions per round: 10 × 1000 curves (GSAP's CustomEase, ~50 µs each, gets 1 × 1000). */
+const BUILD_REPEAT = 10;
 
 for (const contender of contenders) {
   const hotF = contender.make(...HOT);
@@ -181,11 +191,12 @@ for (const contender of contenders) {
   const hot = hotLoop();
   const many = manyLoop();
   const build = buildLoop();
-  const built: Easing[] = new Array(CURVES);
+  const built: Easing[] = new Array(CURVES).fill(floorFactory(0, 0, 1, 1));
   // Warm-up.
   hot(hotF, xs.subarray(0, 100_000));
   many(fs.slice(0, 100), xs);
   build(contender.make, curves, built.slice(0, 200));
+  const repeat = contender.name.startsWith('GSAP') ? 1 : BUILD_REPEAT;
   const tHot: number[] = [];
   const tMany: number[] = [];
   const tBuild: number[] = [];
@@ -199,8 +210,8 @@ for (const contender of contenders) {
     sink += many(fs, xs);
     tMany.push(((now() - t) * 1e6) / N);
     t = now();
-    sink += build(contender.make, curves, built);
-    tBuild.push(((now() - t) * 1e6) / CURVES);
+    for (let k = 0; k < repeat; k++) sink += build(contender.make, curves, built);
+    tBuild.push(((now() - t) * 1e6) / (CURVES * repeat));
   }
   if (Number.isNaN(sink)) console.log('(sink NaN)');
   rows.push({

@@ -244,14 +244,14 @@ function guessTable(a: number, b: number, c: number): { seg: number[]; cell: num
     const tNext = j * h;
     const xNext = ((a * tNext + b) * tNext + c) * tNext;
     const mNext = 1 / ((3 * a * tNext + 2 * b) * tNext + c);
-    const d = xNext - xPrev;
-    const secant = h / d;
+    const id = 1 / (xNext - xPrev);
+    const secant = h * id;
     seg.push(
       xPrev,
       t,
       mPrev,
-      (3 * secant - 2 * mPrev - mNext) / d,
-      (mPrev + mNext - 2 * secant) / (d * d),
+      (3 * secant - 2 * mPrev - mNext) * id,
+      (mPrev + mNext - 2 * secant) * id * id,
     );
     t = tNext;
     xPrev = xNext;
@@ -266,6 +266,23 @@ function guessTable(a: number, b: number, c: number): { seg: number[]; cell: num
   }
   return { seg, cell };
 }
+
+/** The table's guess for t(x), x in [0, 1). */
+function tableGuess(seg: readonly number[], cell: readonly number[], x: number): number {
+  // One branch-free step past the cell's first segment, then (rarely) more.
+  let j = cell[(x * CELLS) | 0] as number;
+  j += +(x >= (seg[5 * j + 5] as number));
+  while (x >= (seg[5 * j + 5] as number)) j++;
+  const k = 5 * j;
+  const w = x - (seg[k] as number);
+  return (
+    (seg[k + 1] as number) +
+    w * ((seg[k + 2] as number) + w * ((seg[k + 3] as number) + w * (seg[k + 4] as number)))
+  );
+}
+
+/** Placeholder for a guess table not built yet. */
+const NO_TABLE: number[] = [];
 
 /**
  * One Householder step of order 3 for f(t) = ((a·t + b)·t + c)·t − x (one division, quartic
@@ -302,10 +319,35 @@ function exactEasing(
   const ma = 1 + 3 * (1 - x2) - 3 * (1 - x1);
   const my1 = 1 - y2;
   const my2 = 1 - y1;
-  const { seg, cell } = guessTable(a, b, c);
+  // The guess table is built on the first call inside the fast-path range, so a curve that is
+  // built and never evaluated (or only at its ends) costs no table.
+  let seg: number[] = NO_TABLE;
+  let cell: number[] = NO_TABLE;
   const inf = inflection(a, b, c, x1, x2);
   const huge = !(Math.abs(y1) <= 2 ** 1000 && Math.abs(y2) <= 2 ** 1000);
-  return (x: number): number => {
+  // Where x'(1) = 3(1 − x2) ≥ 1.5 the plain residual stays well conditioned up to the far end,
+  // so the fast path mirrors only above 1 − 2^-20 (and the branch is always predicted).
+  const split = x2 <= 0.5 ? 1 - TINY : 0.5;
+
+  /** y at t from the near-0 side: one more Householder step, then the safeguarded solve. */
+  const refineLow = (x: number, t0: number): number => {
+    const step = householderStep(a, b, c, x, t0);
+    let t = t0 - step;
+    if (!(Math.abs(step) <= ACCEPT * t)) t = solvePoly(a, b, c, x, t);
+    const s = 1 - t;
+    return 3 * t * s * (s * y1 + t * y2) + t * t * t;
+  };
+  /** The same on the mirrored curve, for the target xm = 1 − x. */
+  const refineHigh = (xm: number, s0: number): number => {
+    const step = householderStep(ma, mb, mc, xm, s0);
+    let s = s0 - step;
+    if (!(Math.abs(step) <= ACCEPT * s)) s = solvePoly(ma, mb, mc, xm, s);
+    const t = 1 - s;
+    return 1 - (3 * s * t * (t * my1 + s * my2) + s * s * s);
+  };
+
+  /** Every input: the ends and outside, NaN, the inflection window, tiny distances to the ends. */
+  const general = (x: number): number => {
     if (!(x > 0 && x < 1)) {
       if (x <= 0) return x === 0 || g0 === 0 ? 0 : finite(0 + g0 * x);
       if (x >= 1) return x === 1 || g1 === 0 ? 1 : finite(1 + g1 * (x - 1));
@@ -319,38 +361,34 @@ function exactEasing(
     } else if (x > 1 - TINY) {
       y = 1 - bernstein(my1, my2, solvePoly(ma, mb, mc, 1 - x, Number.NaN));
     } else {
-      let j = cell[(x * CELLS) | 0] as number;
-      while (x >= (seg[5 * j + 5] as number)) j++;
-      const k = 5 * j;
-      const w = x - (seg[k] as number);
-      const guess =
-        (seg[k + 1] as number) +
-        w * ((seg[k + 2] as number) + w * ((seg[k + 3] as number) + w * (seg[k + 4] as number)));
-      if (x <= 0.5) {
-        let step = householderStep(a, b, c, x, guess);
-        let t = guess - step;
-        if (!(Math.abs(step) <= ACCEPT * t)) {
-          step = householderStep(a, b, c, x, t);
-          t -= step;
-          if (!(Math.abs(step) <= ACCEPT * t)) t = solvePoly(a, b, c, x, t);
-        }
-        const s = 1 - t;
-        y = 3 * t * s * (s * y1 + t * y2) + t * t * t;
-      } else {
-        const xm = 1 - x;
-        const sg = 1 - guess;
-        let step = householderStep(ma, mb, mc, xm, sg);
-        let s = sg - step;
-        if (!(Math.abs(step) <= ACCEPT * s)) {
-          step = householderStep(ma, mb, mc, xm, s);
-          s -= step;
-          if (!(Math.abs(step) <= ACCEPT * s)) s = solvePoly(ma, mb, mc, xm, s);
-        }
-        const t = 1 - s;
-        y = 1 - (3 * s * t * (t * my1 + s * my2) + s * s * s);
-      }
+      if (seg === NO_TABLE) ({ seg, cell } = guessTable(a, b, c));
+      const guess = tableGuess(seg, cell, x);
+      y = x <= split ? refineLow(x, guess) : refineHigh(1 - x, 1 - guess);
     }
     return huge ? finite(y) : y;
+  };
+  if (inf !== undefined || huge) return general;
+
+  // The hot path: table guess, one Householder step, accepted when the step was tiny. Kept
+  // small so that V8 inlines it into the caller's loop; everything else goes to `general`.
+  return (x: number): number => {
+    if (x > TINY && x < 1 - TINY && seg !== NO_TABLE) {
+      const g = tableGuess(seg, cell, x);
+      if (x <= split) {
+        const step = householderStep(a, b, c, x, g);
+        const t = g - step;
+        if (!(Math.abs(step) <= ACCEPT * t)) return refineLow(x, t);
+        const s = 1 - t;
+        return 3 * t * s * (s * y1 + t * y2) + t * t * t;
+      }
+      const sg = 1 - g;
+      const step = householderStep(ma, mb, mc, 1 - x, sg);
+      const s = sg - step;
+      if (!(Math.abs(step) <= ACCEPT * s)) return refineHigh(1 - x, s);
+      const t = 1 - s;
+      return 1 - (3 * s * t * (t * my1 + s * my2) + s * s * s);
+    }
+    return general(x);
   };
 }
 
@@ -402,7 +440,7 @@ export function cubicBezier(
   const description = { type: 'cubic-bezier', x1, y1, x2, y2 } as const;
   if (compat === 'chromium') {
     const chromium = chromiumCubicBezier(x1, y1, x2, y2);
-    return registerEasing((x: number) => chromium.solve(x), description, chromium.slope);
+    return registerEasing(chromium.solve, description, chromium.slope);
   }
 
   const g0 = startGradient(x1, y1, x2, y2) + 0; // + 0: a zero slope is +0, never −0
@@ -422,7 +460,9 @@ export function cubicBezier(
   } else {
     easing = exactEasing(x1, y1, x2, y2, g0, g1);
   }
-  return registerEasing(easing, description, cubicBezierDerivative(x1, y1, x2, y2, g0, g1));
+  // The exact slope is not registered here (a WeakMap entry costs more than building the
+  // whole solver): easingDerivative builds it from the description on first use.
+  return registerEasing(easing, description);
 }
 
 /**
@@ -455,14 +495,9 @@ function slope(ax: number, bx: number, y1: number, y2: number, t: number, dx1: n
  * an infinite limit (a vertical tangent) returns ±Number.MAX_VALUE. The solver state is built
  * on the first call, so an unused derivative costs nothing.
  */
-function cubicBezierDerivative(
-  x1: number,
-  y1: number,
-  x2: number,
-  y2: number,
-  g0: number,
-  g1: number,
-): EasingFunction {
+export function cubicBezierSlope(x1: number, y1: number, x2: number, y2: number): EasingFunction {
+  const g0 = startGradient(x1, y1, x2, y2) + 0;
+  const g1 = endGradient(x1, y1, x2, y2) + 0;
   let inside: ((x: number) => number) | undefined;
   const build = (): ((x: number) => number) => {
     const c = 3 * x1;

@@ -2,7 +2,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { cubicBezier } from '../../src/easing/cubic-bezier';
 import { easingDerivative } from '../../src/easing/derivative';
-import { registeredDerivative } from '../../src/easing/registry';
+import { registerEasing, registeredDerivative } from '../../src/easing/registry';
 import { referenceCubicBezier } from '../support/reference-bezier';
 
 const MAX = Number.MAX_VALUE;
@@ -38,9 +38,22 @@ describe('easingDerivative: central difference for unregistered functions', () =
 });
 
 describe('easingDerivative of cubicBezier (registered exact slope)', () => {
-  it('returns the registered derivative', () => {
+  it('builds the exact slope from the description on first use, then registers it', () => {
     const f = cubicBezier(0.3, 0.1, 0.6, 1.2);
-    expect(easingDerivative(f)).toBe(registeredDerivative(f));
+    expect(registeredDerivative(f)).toBeUndefined();
+    const d = easingDerivative(f);
+    expect(registeredDerivative(f)).toBe(d);
+    expect(easingDerivative(f)).toBe(d);
+    const chromium = cubicBezier(0.3, 0.1, 0.6, 1.2, { compat: 'chromium' });
+    expect(easingDerivative(chromium)).toBe(registeredDerivative(chromium));
+  });
+
+  it('recognises the cubic keywords by their description', () => {
+    const kw = registerEasing((x: number) => x, { type: 'keyword', name: 'ease-in' });
+    const d = easingDerivative(kw);
+    // ease-in ends along P1→P3 (P2 = P3): slope (0 − 1)/(0.42 − 1).
+    expect(d(1)).toBeCloseTo(1 / 0.58, 13);
+    expect(d(0)).toBe(0);
   });
 
   it('is y′(x) exactly where x(t) = t (x1 = 1/3, x2 = 2/3)', () => {
