@@ -365,7 +365,7 @@ export function pathsPanel(scheduler: Scheduler): HTMLElement {
     const q = toCanvas(event);
     if (drag.side === 'knot') {
       points = points.map((p, i) => (i === drag?.knot ? q : p));
-      if (hand) hand = moveKnot(hand, drag.knot, q);
+      if (hand && currentKind() === 'hand') hand = moveKnot(hand, drag.knot, q);
     } else if (hand) {
       hand = setHandle(hand, drag.knot, drag.side, q);
     }

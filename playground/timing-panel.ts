@@ -326,7 +326,18 @@ export function timingPanel(store: Store, scheduler: Scheduler): HTMLElement {
     const atEnd = rate >= 0 ? current >= timing.endTime : current <= 0;
     build(atEnd ? (rate >= 0 ? 0 : timing.endTime) : current, true);
   });
-  scrub.addEventListener('input', () => build(scrub.valueAsNumber, false));
+  scrub.addEventListener('input', () => {
+    const t = scrub.valueAsNumber;
+    if (loop || !tween || !wa || wa.playState !== 'paused') {
+      build(t, false);
+      return;
+    }
+    // Both are held: seek them (no rebuild), and write casteljau's value now.
+    tween.currentTime = t;
+    wa.currentTime = t;
+    scheduler.tick(frameTime());
+    show(t);
+  });
   for (const el of Object.values(inputs)) {
     el.addEventListener('change', () => build(0, false));
   }

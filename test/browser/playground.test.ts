@@ -433,6 +433,22 @@ describeBrowser('playground', () => {
       expect(await text('path-code')).toContain(
         "modes: ['mirrored', 'mirrored', 'mirrored', 'mirrored']",
       );
+      // Back to Catmull–Rom: a fifth point, then dragging it (the hand-edited path is rebuilt
+      // from the current shape next time, never edited with a stale knot count).
+      await page.locator(id('path-kind')).selectOption('catmull-rom');
+      await clickAt({ x: 620, y: 40 });
+      expect((await segments()).length).toBe(4);
+      const knot = await page.locator(id('path-knot-4')).boundingBox();
+      if (!knot) throw new Error('no knot 4');
+      await page.mouse.move(knot.x + knot.width / 2, knot.y + knot.height / 2);
+      await page.mouse.down();
+      await page.mouse.move(knot.x - 40, knot.y + 60, { steps: 3 });
+      await page.mouse.up();
+      const moved = (await segments())[3][3];
+      expect(moved.x).toBeLessThan(600);
+      expect(moved.y).toBeGreaterThan(60);
+      await page.locator(id('path-kind')).selectOption('hand');
+      expect((await segments()).length).toBe(4);
     });
   });
 
