@@ -254,4 +254,94 @@ describeBrowser('casteljau/dom matches Chromium CSS animations', () => {
     expect(result.compared).toBe(cases.length * 100);
     expect(result.mismatches.length, `${result.mismatches.length} mismatches:\n${summary}`).toBe(0);
   });
+
+  it('shares the document timeline with a Web Animation started in the same frame', async () => {
+    const result = await page.evaluate(
+      () =>
+        new Promise<{ diffs: number[]; frames: number }>((resolve) => {
+          type Api = { animate: (el: Element, kf: object, t: object) => unknown };
+          const api = (window as unknown as { casteljau: Api }).casteljau;
+          const ours = document.createElement('div');
+          const theirs = document.createElement('div');
+          ours.style.position = 'absolute';
+          theirs.style.position = 'absolute';
+          document.body.append(ours, theirs);
+          // Same task: casteljau on the default scheduler (document.timeline time), and a
+          // main-thread Web Animation (left is not composited).
+          api.animate(ours, { left: ['0px', '1000px'] }, { duration: 2000, easing: 'ease-in-out' });
+          theirs.animate({ left: ['0px', '1000px'] }, { duration: 2000, easing: 'ease-in-out' });
+          const diffs: number[] = [];
+          let frames = 0;
+          const frame = () => {
+            frames++;
+            // casteljau's rAF callback ran earlier in this frame; both are at this frame's time.
+            const a = Number.parseFloat(getComputedStyle(ours).left);
+            const b = Number.parseFloat(getComputedStyle(theirs).left);
+            if (frames > 2) diffs.push(Math.abs(a - b));
+            if (frames < 30) requestAnimationFrame(frame);
+            else resolve({ diffs, frames });
+          };
+          requestAnimationFrame(frame);
+        }),
+    );
+    const worst = Math.max(...result.diffs);
+    expect(result.diffs.length).toBe(28);
+    // Chromium prints left with 6 significant digits: 0.01 px covers values up to 1000 px.
+    expect(worst, `worst |left − left| ${worst} px, tolerance 0.01 px`).toBeLessThanOrEqual(0.01);
+  });
+
+  it('reads start values from computed style once, restores on cancel, keeps the end with commit', async () => {
+    const result = await page.evaluate(() => {
+      type Tween = { cancel(): void; finish(): void };
+      type Api = {
+        Scheduler: new (o: object) => unknown;
+        manualClock: (t: number) => { set(t: number): void };
+        animate: (el: Element, kf: object, t: object) => Tween;
+      };
+      const api = (window as unknown as { casteljau: Api }).casteljau;
+      const sheet = document.createElement('style');
+      sheet.textContent = '.card { opacity: 0.25; background-color: rgb(0, 128, 0); width: 40px; }';
+      document.head.append(sheet);
+      const el = document.createElement('div');
+      el.className = 'card';
+      el.style.transform = 'rotate(5deg)';
+      document.body.append(el);
+      const clock = api.manualClock(0);
+      const scheduler = new api.Scheduler({ clock });
+      const tween = api.animate(
+        el,
+        { opacity: 1, backgroundColor: 'rgb(0, 0, 255)', width: '80px', x: 100 },
+        { duration: 1000, scheduler },
+      );
+      clock.set(0);
+      clock.set(500);
+      const mid = getComputedStyle(el);
+      const during = {
+        opacity: mid.opacity,
+        color: mid.backgroundColor,
+        width: mid.width,
+        transform: mid.transform,
+      };
+      tween.cancel();
+      const after = getComputedStyle(el);
+      const cancelled = { opacity: after.opacity, inline: el.style.cssText };
+      const committed = api.animate(
+        el,
+        { opacity: [0, 0.75] },
+        { duration: 100, scheduler, commit: true },
+      );
+      clock.set(600);
+      committed.finish();
+      clock.set(800);
+      return { during, cancelled, committedOpacity: el.style.opacity };
+    });
+    expect(result.during).toEqual({
+      opacity: String(0.25 + 0.75 * 0.5),
+      color: 'rgb(0, 64, 128)',
+      width: '60px',
+      transform: 'matrix(1, 0, 0, 1, 50, 0)',
+    });
+    expect(result.cancelled).toEqual({ opacity: '0.25', inline: 'transform: rotate(5deg);' });
+    expect(result.committedOpacity).toBe('0.75');
+  });
 });
