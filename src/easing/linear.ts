@@ -106,9 +106,16 @@ function build(
   percent: readonly LinearPoint[],
   compat: 'chromium' | undefined,
 ): EasingFunction {
-  const out = Float64Array.from(progress, (p) => p.output);
-  const pin = Float64Array.from(percent, (p) => p.input);
-  const fin = Float64Array.from(progress, (p) => p.input);
+  const n = progress.length;
+  const out = new Float64Array(n);
+  const pin = new Float64Array(n);
+  const fin = new Float64Array(n);
+  for (let k = 0; k < n; k++) {
+    const p = progress[k] as LinearPoint;
+    out[k] = p.output;
+    fin[k] = p.input;
+    pin[k] = (percent[k] as LinearPoint).input;
+  }
   let easing: EasingFunction;
   let slope: EasingFunction;
   if (compat === 'chromium') {
@@ -152,7 +159,10 @@ function build(
         : ((out[a + 1] as number) - (out[a] as number)) / (ib - ia);
     };
   }
-  percentPoints.set(easing, percent);
+  // Keep the percent points only where input·100 would not reproduce them (parsed CSS).
+  if (percent.some((p, k) => p.input !== (progress[k] as LinearPoint).input * 100)) {
+    percentPoints.set(easing, percent);
+  }
   return registerEasing(easing, { type: 'linear-function', points: progress }, slope);
 }
 
@@ -239,7 +249,10 @@ export function linearFromPercentStops(
   return build(progress, percent, options?.compat);
 }
 
-/** The percent points (Chromium's stored inputs) of a linear easing built here. */
+/**
+ * The percent points (Chromium's stored inputs) of a linear easing built here, when they are
+ * not simply input·100 of its description's points; undefined otherwise.
+ */
 export function linearPercentPoints(easing: EasingFunction): readonly LinearPoint[] | undefined {
   return percentPoints.get(easing);
 }

@@ -6,6 +6,7 @@ import {
   piecewiseLinear,
 } from '../../src/easing/linear';
 import { describeEasing, registeredDerivative } from '../../src/easing/registry';
+import { serializeEasing } from '../../src/easing/serialize';
 
 const points = (f: (x: number) => number) => {
   const d = describeEasing(f);
@@ -114,21 +115,31 @@ describe('piecewiseLinear', () => {
     // and interpolation differ from the progress-unit computation in the last bits.
     const c = piecewiseLinear([0, { output: 1, input: 0.3 }, 0], { compat: 'chromium' });
     const x = 0.15;
-    const expected = 0 + ((x - 0 / 100) / ((30 - 0) / 100)) * (1 - 0);
-    expect(linearPercentPoints(c)?.[1]?.input).toBe(30);
+    const p = 30;
+    const expected = 0 + ((x - 0 / 100) / ((p - 0) / 100)) * (1 - 0);
+    // Percent inputs are input·100 (here exactly 30), what Chrome stores for the serialized text.
+    expect(serializeEasing(c)).toBe('linear(0 0%, 1 30%, 0 100%)');
     expect(c(x)).toBe(expected);
-    expect(c(0.65)).toBe(1 + ((0.65 - 30 / 100) / ((100 - 30) / 100)) * (0 - 1));
+    expect(c(0.65)).toBe(1 + ((0.65 - p / 100) / ((100 - p) / 100)) * (0 - 1));
   });
 
   it('keeps the percent inputs of parsed stops for serialization', () => {
+    const bare = (output: number) => ({ output, a: undefined, b: undefined });
     const f = linearFromPercentStops([
-      { output: 0, a: undefined, b: undefined },
-      { output: 0.5, a: undefined, b: undefined },
+      bare(0),
+      bare(0.5),
       { output: 1, a: 33, b: undefined },
-      { output: 1, a: undefined, b: undefined },
+      bare(1),
     ]);
-    expect(linearPercentPoints(f)?.map((p) => p.input)).toEqual([0, 16.5, 33, 100]);
     expect(points(f).map((p) => p[0])).toEqual([0, 0.165, 0.33, 1]);
+    expect(serializeEasing(f)).toBe('linear(0 0%, 0.5 16.5%, 1 33%, 1 100%)');
+    // Ten bare stops: Chromium's running fill-in gives 77.77777777777779 for the eighth input.
+    const ten = linearFromPercentStops([0, 1.3, 1, 0.92, 1, 0.99, 1, 1.004, 0.998, 1].map(bare));
+    expect(serializeEasing(ten)).toContain('1.004 77.77777777777779%');
+    // 0.9 / 100 · 100 is not 0.9 in doubles: the parsed percentage is kept and printed as is.
+    const small = linearFromPercentStops([bare(0), { output: 1, a: 0.9, b: undefined }]);
+    expect(linearPercentPoints(small)?.[1]?.input).toBe(0.9);
+    expect(serializeEasing(small)).toBe('linear(0 0%, 1 0.9%)');
   });
 
   it('registers the segment slope as derivative', () => {
