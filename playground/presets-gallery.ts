@@ -23,7 +23,7 @@ const THUMB = 56;
 const ERROR_SAMPLES = 4000;
 
 /** The largest |f − g| over ERROR_SAMPLES + 1 evenly spaced inputs of [0, 1]. */
-export function maxDifference(f: EasingFunction, g: EasingFunction): number {
+function maxDifference(f: EasingFunction, g: EasingFunction): number {
   let worst = 0;
   for (let i = 0; i <= ERROR_SAMPLES; i++) {
     const x = i / ERROR_SAMPLES;

@@ -18,7 +18,7 @@ import { attr, frameTime, h, labelled, round, s, samplePath } from './dom';
 import type { Store } from './state';
 
 /** How far the boxes travel (px). */
-export const DISTANCE = 300;
+const DISTANCE = 300;
 const GRAPH_W = 180;
 const GRAPH_H = 140;
 const PAD = 14;
