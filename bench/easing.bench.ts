@@ -20,7 +20,7 @@ import { gsap } from 'gsap';
 import { CustomEase } from 'gsap/CustomEase';
 import { cubicBezier as motionCubicBezier } from 'motion';
 import { cubicBezier as popmotionCubicBezier } from 'popmotion';
-import { cubicBezier } from '../src/easing/cubic-bezier';
+import { cubicBezier, unregisteredCubicBezier } from '../src/easing/cubic-bezier';
 import { referenceCubicBezier } from '../test/support/reference-bezier';
 
 gsap.registerPlugin(CustomEase);
@@ -41,6 +41,11 @@ const floorFactory: Factory = (x1, y1, x2, y2) => {
 const contenders: { name: string; make: Factory; exact: boolean }[] = [
   { name: 'bezier-easing 3.2.0', make: (a, b, c, d) => BezierEasing(a, b, c, d), exact: true },
   { name: 'casteljau (default)', make: (a, b, c, d) => cubicBezier(a, b, c, d), exact: true },
+  {
+    name: 'casteljau (default, no registry)',
+    make: (a, b, c, d) => unregisteredCubicBezier(a, b, c, d),
+    exact: true,
+  },
   {
     name: 'casteljau chromium',
     make: (a, b, c, d) => cubicBezier(a, b, c, d, { compat: 'chromium' }),
@@ -112,6 +117,15 @@ const buildLoop = (): BuildLoop =>
  * would count the time other processes hold the core; CPU time does not (cache and SMT
  * contention still show as noise, hence several rounds and the median).
  */
+type FirstLoop = (make: Factory, curves: Float64Array, out: Easing[]) => number;
+const firstLoop = (): FirstLoop =>
+  new Function(
+    'make',
+    'curves',
+    'out',
+    'let s = 0; for (let i = 0; i < out.length; i++) { const f = make(curves[4 * i], curves[4 * i + 1], curves[4 * i + 2], curves[4 * i + 3]); out[i] = f; s += f(0.37); } return s;',
+  ) as FirstLoop;
+
 const now = (): number => {
   const u = process.cpuUsage();
   return (u.user + u.system) / 1000;
@@ -148,6 +162,7 @@ interface Row {
   hot: number;
   many: number;
   build: number;
+  first: number;
   errHot: number;
   errMany: number;
 }
@@ -191,15 +206,18 @@ for (const contender of contenders) {
   const hot = hotLoop();
   const many = manyLoop();
   const build = buildLoop();
+  const first = firstLoop();
   const built: Easing[] = new Array(CURVES).fill(floorFactory(0, 0, 1, 1));
   // Warm-up.
   hot(hotF, xs.subarray(0, 100_000));
   many(fs.slice(0, 100), xs);
   build(contender.make, curves, built.slice(0, 200));
+  first(contender.make, curves, built.slice(0, 200));
   const repeat = contender.name.startsWith('GSAP') ? 1 : BUILD_REPEAT;
   const tHot: number[] = [];
   const tMany: number[] = [];
   const tBuild: number[] = [];
+  const tFirst: number[] = [];
   let sink = 0;
   for (let r = 0; r < ROUNDS; r++) {
     gc?.();
@@ -212,6 +230,9 @@ for (const contender of contenders) {
     t = now();
     for (let k = 0; k < repeat; k++) sink += build(contender.make, curves, built);
     tBuild.push(((now() - t) * 1e6) / (CURVES * repeat));
+    t = now();
+    for (let k = 0; k < repeat; k++) sink += first(contender.make, curves, built);
+    tFirst.push(((now() - t) * 1e6) / (CURVES * repeat));
   }
   if (Number.isNaN(sink)) console.log('(sink NaN)');
   rows.push({
@@ -219,6 +240,7 @@ for (const contender of contenders) {
     hot: median(tHot),
     many: median(tMany),
     build: median(tBuild),
+    first: median(tFirst),
     errHot,
     errMany,
   });
@@ -230,11 +252,11 @@ const fe = (v: number): string => (v === 0 ? '0' : v.toExponential(1));
 const fr = (v: number, b: number): string => (v / b).toFixed(2);
 console.log(`node ${process.version}, ${ROUNDS} rounds, median ns per call`);
 console.log(
-  '| contender | (a) hot curve ns | ratio | (b) 1000 curves ns | ratio | (c) construct ns | ratio | max err (a) | max err (b) |',
+  '| contender | (a) hot curve ns | ratio | (b) 1000 curves ns | ratio | (c) construct ns | ratio | (c′) construct + 1st call ns | ratio | max err (a) | max err (b) |',
 );
-console.log('|---|---|---|---|---|---|---|---|---|');
+console.log('|---|---|---|---|---|---|---|---|---|---|---|');
 for (const r of rows) {
   console.log(
-    `| ${r.name} | ${f1(r.hot)} | ${fr(r.hot, base.hot)} | ${f1(r.many)} | ${fr(r.many, base.many)} | ${f1(r.build)} | ${fr(r.build, base.build)} | ${fe(r.errHot)} | ${fe(r.errMany)} |`,
+    `| ${r.name} | ${f1(r.hot)} | ${fr(r.hot, base.hot)} | ${f1(r.many)} | ${fr(r.many, base.many)} | ${f1(r.build)} | ${fr(r.build, base.build)} | ${f1(r.first)} | ${fr(r.first, base.first)} | ${fe(r.errHot)} | ${fe(r.errMany)} |`,
   );
 }

@@ -367,12 +367,15 @@ function exactEasing(
     }
     return huge ? finite(y) : y;
   };
-  if (inf !== undefined || huge) return general;
+  if (huge) return general;
+  // The inflection window [x0 − w, x0 + w] (empty when there is none) goes to `general`.
+  const wx = inf === undefined ? 2 : inf.x0;
+  const ww = inf === undefined ? -1 : inf.window;
 
   // The hot path: table guess, one Householder step, accepted when the step was tiny. Kept
   // small so that V8 inlines it into the caller's loop; everything else goes to `general`.
   return (x: number): number => {
-    if (x > TINY && x < 1 - TINY && seg !== NO_TABLE) {
+    if (x > TINY && x < 1 - TINY && seg !== NO_TABLE && !(Math.abs(x - wx) <= ww)) {
       const g = tableGuess(seg, cell, x);
       if (x <= split) {
         const step = householderStep(a, b, c, x, g);
@@ -390,6 +393,22 @@ function exactEasing(
     }
     return general(x);
   };
+}
+
+/**
+ * The default-mode easing of cubic-bezier(x1, y1, x2, y2) without validation or registration
+ * (internal: for benchmarks that separate the solver's own construction cost from the
+ * registry's; not exported from the package).
+ */
+export function unregisteredCubicBezier(
+  x1: number,
+  y1: number,
+  x2: number,
+  y2: number,
+): EasingFunction {
+  const g0 = startGradient(x1, y1, x2, y2) + 0;
+  const g1 = endGradient(x1, y1, x2, y2) + 0;
+  return exactEasing(x1, y1, x2, y2, g0, g1);
 }
 
 /**
