@@ -225,11 +225,20 @@ function flushRecord(r: ElementRecord): void {
   }
 }
 
-/** The write pass of one scheduler: attached while it has something to write. */
+/**
+ * The write pass of one scheduler: attached while it has something to write, so it runs after
+ * every tween of a tick has applied. Writes made outside a tick (`finish()`, which samples at
+ * once) are drained by a microtask instead, still in one pass.
+ */
 class DomWriter implements SchedulerSystem {
   readonly scheduler: Scheduler;
   private readonly queue: ElementRecord[] = [];
   private detach: (() => void) | undefined;
+  private drainQueued = false;
+  private readonly drain = (): void => {
+    this.drainQueued = false;
+    this.write();
+  };
 
   constructor(scheduler: Scheduler) {
     this.scheduler = scheduler;
@@ -243,17 +252,25 @@ class DomWriter implements SchedulerSystem {
     }
     // Picked up by the scheduler in this same tick: systems run after every tween has applied.
     if (!this.detach) this.detach = this.scheduler.attach(this);
+    if (!this.drainQueued) {
+      this.drainQueued = true;
+      queueMicrotask(this.drain);
+    }
   }
 
   update(): void {
-    const queue = this.queue;
-    if (queue.length === 0) {
+    if (this.queue.length === 0) {
       // A frame with nothing to write: stop running until an effect writes again.
       const detach = this.detach;
       this.detach = undefined;
       detach?.();
       return;
     }
+    this.write();
+  }
+
+  private write(): void {
+    const queue = this.queue;
     for (let i = 0; i < queue.length; i++) {
       const r = queue[i] as ElementRecord;
       r.queued = false;

@@ -460,7 +460,9 @@ export function colorInterpolator(
     lastKey = key;
     lastAlpha = alpha;
     lastText = colorToCss(
-      alpha > 0 ? { r: key >> 16, g: (key >> 8) & 255, b: key & 255, alpha } : { r: 0, g: 0, b: 0, alpha: 0 },
+      alpha > 0
+        ? { r: key >> 16, g: (key >> 8) & 255, b: key & 255, alpha }
+        : { r: 0, g: 0, b: 0, alpha: 0 },
     );
     return lastText;
   };

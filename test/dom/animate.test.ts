@@ -5,6 +5,7 @@ import { colorInterpolator, formatColor, parseColor } from '../../src/dom/color'
 /** How Chromium prints a value casteljau wrote: every color as getComputedStyle shows it. */
 const printed = (text: string | undefined): string =>
   (text ?? '').replace(/rgba?\([^)]*\)/g, (c) => formatColor(parseColor(c)));
+
 import { manualClock } from '../../src/tween/clock';
 import { Scheduler } from '../../src/tween/scheduler';
 
@@ -235,5 +236,28 @@ describe('animate (DOM) on a manual clock', () => {
     const clock = documentTimelineClock();
     expect(typeof clock.start).toBe('function');
     expect(() => clock.start(() => {})).toThrow(/requestAnimationFrame is not available/);
+  });
+});
+
+describe('animate (DOM) outside a tick', () => {
+  it('finish() writes the end state in a microtask, in one pass', async () => {
+    const clock = manualClock(0);
+    const scheduler = new Scheduler({ clock });
+    const log: Log = [];
+    const { element, values } = fakeElement(log, 'a');
+    const tween = animate(
+      element,
+      { x: [0, 100], opacity: [0, 1] },
+      { duration: 1000, scheduler, fill: 'forwards' },
+    );
+    clock.set(0);
+    clock.set(100);
+    log.length = 0;
+    tween.finish();
+    expect(values.get('transform')).toBe('translate(10px, 0px)'); // not yet: the write is batched
+    await Promise.resolve();
+    expect(values.get('transform')).toBe('translate(100px, 0px)');
+    expect(values.get('opacity')).toBe('1');
+    expect(log).toEqual(['write a opacity', 'write a transform']);
   });
 });
