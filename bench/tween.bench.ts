@@ -349,7 +349,7 @@ for (const n of [1_000, 10_000, 100_000]) {
   }
   const ours = rows.find(([name]) => name === 'casteljau')?.[1];
   const peers = rows.filter(([name]) => name !== 'casteljau' && !name.startsWith('floor'));
-  const fastest = Math.min(...peers.map(([, r]) => r.ns).filter((x) => x === x));
+  const fastest = Math.min(...peers.map(([, r]) => r.ns).filter((x) => !Number.isNaN(x)));
   const gsapCreate = rows.find(([name]) => name.startsWith('GSAP'))?.[1].create ?? Number.NaN;
   console.log(`\nN = ${n}`);
   console.log(

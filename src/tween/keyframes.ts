@@ -212,6 +212,8 @@ const PAIR: readonly RawKeyframe[] = [
   { offset: 1, value: 0, easing: undefined },
 ];
 const TO_ONLY: readonly RawKeyframe[] = [{ offset: 1, value: 0, easing: undefined }];
+const NONE_IMPLICIT: readonly number[] = [];
+const FIRST_IMPLICIT: readonly number[] = [0];
 const OFFSETS_01: readonly number[] = [0, 1];
 
 /**
@@ -252,24 +254,27 @@ export class Channel {
     const trail = last === undefined || last.offset !== 1 ? 1 : 0;
     const n = frames.length + lead + trail;
     this.n = n;
+    const shared =
+      frames === PAIR ? NONE_IMPLICIT : frames === TO_ONLY ? FIRST_IMPLICIT : undefined;
     const implicit: number[] = [];
     const values: number[] = new Array(n * width).fill(0);
     let plain = true;
-    if (lead) implicit.push(0);
+    if (lead && shared === undefined) implicit.push(0);
     for (let i = 0; i < frames.length; i++) {
       const frame = frames[i] as RawKeyframe;
       const at = i + lead;
       if (frame.easing !== undefined) plain = false;
       const value = frames === PAIR ? (i === 0 ? a : b) : frames === TO_ONLY ? a : frame.value;
-      if (value === undefined) implicit.push(at);
-      else if (dim === 0) values[at] = value as number;
+      if (value === undefined) {
+        if (shared === undefined) implicit.push(at);
+      } else if (dim === 0) values[at] = value as number;
       else
         for (let k = 0; k < width; k++)
           values[at * width + k] = (value as readonly number[])[k] as number;
     }
-    if (trail) implicit.push(n - 1);
+    if (trail && shared === undefined) implicit.push(n - 1);
     this.values = values;
-    this.implicit = implicit;
+    this.implicit = shared ?? implicit;
     if (n === 2) this.offsets = OFFSETS_01;
     else {
       const offsets: number[] = new Array(n);
@@ -479,9 +484,8 @@ export class KeyframeEffect implements Effect {
     if (Array.isArray(keyframes) || typeof keyframes !== 'object' || keyframes === null)
       return false;
     const record = keyframes as Readonly<Record<string, unknown>>;
-    const keys = Object.keys(record);
-    for (let i = 0; i < keys.length; i++) {
-      const key = keys[i] as string;
+    for (const key in record) {
+      if (!Object.hasOwn(record, key)) return false;
       if (
         key === 'offset' ||
         key === 'easing' ||
@@ -506,8 +510,7 @@ export class KeyframeEffect implements Effect {
           return false;
       }
     }
-    for (let i = 0; i < keys.length; i++) {
-      const key = keys[i] as string;
+    for (const key in record) {
       const v = record[key] as number | readonly [number, number];
       this.channels.push(
         typeof v === 'number'
