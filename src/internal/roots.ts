@@ -38,13 +38,13 @@ export function bernsteinValue(c: ArrayLike<number>, u: number): number {
   if (n === 0) return c[0];
   if (n === 1) return c[0] * s + c[1] * u;
   if (n === 2) return s * s * c[0] + 2 * s * u * c[1] + u * u * c[2];
-  if (n === 3) return s * s * s * c[0] + 3 * s * s * u * c[1] + 3 * s * u * u * c[2] + u * u * u * c[3];
+  if (n === 3)
+    return s * s * s * c[0] + 3 * s * s * u * c[1] + 3 * s * u * u * c[2] + u * u * u * c[3];
   const w = work;
   for (let i = 0; i <= n; i++) w[i] = c[i];
   for (let r = n; r > 0; r--) for (let i = 0; i < r; i++) w[i] = w[i] * s + w[i + 1] * u;
   return w[0];
 }
-
 
 /**
  * All roots in [0, 1] of the Bernstein polynomial with coefficients `c`, ascending, each to
@@ -119,38 +119,48 @@ function isolate(c: number[], a: number, b: number, scale: number, out: number[]
 }
 
 /**
- * The single root in (0, 1) of a Bernstein polynomial whose end values differ in sign: the
- * Illinois variant of regula falsi, with a bisection step whenever an iteration fails to halve
- * the bracket (so very unequal end values cannot stall it); stops when the bracket is < 1e-15.
+ * The single root in (0, 1) of a Bernstein polynomial whose end values differ in sign: Newton's
+ * method kept inside the sign-change bracket, with a bisection step whenever Newton would leave
+ * the bracket or has not halved it in four steps (so it cannot stall, even with very unequal
+ * end values).
+ * Stops one step after a Newton step below 1e-12·u (quadratic convergence), or on a bracket
+ * below 1e-16.
  */
 function illinois(c: number[]): number {
+  const n = c.length - 1;
+  const d: number[] = [];
+  for (let i = 0; i < n; i++) d.push(n * (c[i + 1] - c[i]));
   let lo = 0;
   let hi = 1;
-  let flo = c[0];
-  let fhi = c[c.length - 1];
-  let side = 0;
-  let bisect = false;
-  // The sign at lo never changes; compare with it (the Illinois halving may underflow flo to 0).
-  const lowPositive = flo > 0;
+  // The sign at lo never changes; compare with it.
+  const lowPositive = c[0] > 0;
   let u = 0.5;
-  for (let it = 0; it < 200 && hi - lo > 1e-15; it++) {
-    const width = hi - lo;
-    u = bisect ? 0.5 * (lo + hi) : (lo * fhi - hi * flo) / (fhi - flo);
-    if (!(u > lo && u < hi)) u = 0.5 * (lo + hi);
+  let width = 1;
+  let since = 0;
+  let polish = false;
+  for (let it = 0; it < 200; it++) {
     const f = bernsteinValue(c, u);
     if (f === 0) return u;
-    if (f > 0 === lowPositive) {
-      lo = u;
-      flo = f;
-      if (side === -1) fhi *= 0.5;
-      side = -1;
-    } else {
-      hi = u;
-      fhi = f;
-      if (side === 1) flo *= 0.5;
-      side = 1;
+    if (f > 0 === lowPositive) lo = u;
+    else hi = u;
+    const fp = bernsteinValue(d, u);
+    let next = fp !== 0 ? u - f / fp : Number.NaN;
+    if (polish) return next >= lo && next <= hi ? next : u;
+    const newWidth = hi - lo;
+    if (newWidth <= 0.5 * width) {
+      width = newWidth;
+      since = 0;
+    } else since++;
+    if (!(next > lo && next < hi) || since >= 4) {
+      next = 0.5 * (lo + hi);
+      since = 0;
     }
-    bisect = hi - lo > 0.5 * width;
+    const step = Math.abs(next - u);
+    u = next;
+    // Newton converges quadratically: one more step after a step of 1e-12·u lands on the root
+    // to rounding.
+    if (hi - lo <= 1e-16) return u;
+    polish = step <= 1e-12 * Math.max(u, 1e-300);
   }
   return u;
 }
