@@ -16,7 +16,7 @@ export {
   type PathSample,
   type PathTarget,
 } from './follow-path';
-export { lerp, lerpArray } from './interpolate';
+export { lerpArray } from './interpolate';
 export {
   type EasingInput,
   type FromTo,
