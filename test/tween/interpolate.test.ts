@@ -9,8 +9,9 @@ describe('lerp', () => {
         fc.double({ noNaN: true, min: -1e12, max: 1e12 }),
         fc.double({ noNaN: true, min: -1e12, max: 1e12 }),
         (a, b) => {
-          expect(lerp(a, b, 0)).toBe(a + 0);
-          expect(lerp(a, b, 1)).toBe(b + 0);
+          // === rather than Object.is: a·1 + b·0 may turn −0 into +0, which is equal
+          expect(lerp(a, b, 0) === a, `lerp(${a}, ${b}, 0) = ${lerp(a, b, 0)}`).toBe(true);
+          expect(lerp(a, b, 1) === b, `lerp(${a}, ${b}, 1) = ${lerp(a, b, 1)}`).toBe(true);
         },
       ),
     );
