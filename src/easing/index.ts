@@ -4,8 +4,8 @@ export { ease, easeIn, easeInOut, easeOut, linear, stepEnd, stepStart } from './
 export type { LinearStop } from './linear';
 export { piecewiseLinear } from './linear';
 export { parseEasing, tryParseEasing } from './parse';
-export { serializeEasing } from './serialize';
 export { withDerivative } from './registry';
+export { serializeEasing } from './serialize';
 export { steps } from './steps';
 export type {
   BeforeFlagEasingFunction,
