@@ -180,7 +180,9 @@ function inflection(
   // Cheap screen in double: the minimum slope c − b²/(3a) at t0 = −b/(3a).
   if (!(ax > 0)) return undefined;
   const guess = -bx / (3 * ax);
-  if (!(guess > 0 && guess < 1 && cx - (bx * bx) / (3 * ax) < 2 * FLAT_SLOPE)) return undefined;
+  // (The double estimate is within ~1e-15 of the exact slope, so the margin only has to
+  // cover rounding.)
+  if (!(guess > 0 && guess < 1 && cx - (bx * bx) / (3 * ax) < FLAT_SLOPE + 1e-9)) return undefined;
   // Exact power-basis coefficients in double-double: c = 3x1, b = 3x2 − 6x1, a = 1 + 3x1 − 3x2.
   const c = twoProd(3, x1);
   const b = ddAdd(twoProd(3, x2), twoProd(-6, x1));
@@ -281,6 +283,25 @@ function tableGuess(seg: readonly number[], cell: readonly number[], x: number):
   );
 }
 
+/**
+ * y(t) for x(t) = ((a·t + b)·t + c)·t = x and y's control values p1, p2, from a start t0 that
+ * one Householder step did not settle: one more step, then the safeguarded solve.
+ */
+function refine(
+  a: number,
+  b: number,
+  c: number,
+  p1: number,
+  p2: number,
+  x: number,
+  t0: number,
+): number {
+  const step = householderStep(a, b, c, x, t0);
+  let t = t0 - step;
+  if (!(Math.abs(step) <= ACCEPT * t)) t = solvePoly(a, b, c, x, t);
+  return bernstein(p1, p2, t);
+}
+
 /** Placeholder for a guess table not built yet. */
 const NO_TABLE: number[] = [];
 
@@ -329,23 +350,6 @@ function exactEasing(
   // so the fast path mirrors only above 1 − 2^-20 (and the branch is always predicted).
   const split = x2 <= 0.5 ? 1 - TINY : 0.5;
 
-  /** y at t from the near-0 side: one more Householder step, then the safeguarded solve. */
-  const refineLow = (x: number, t0: number): number => {
-    const step = householderStep(a, b, c, x, t0);
-    let t = t0 - step;
-    if (!(Math.abs(step) <= ACCEPT * t)) t = solvePoly(a, b, c, x, t);
-    const s = 1 - t;
-    return 3 * t * s * (s * y1 + t * y2) + t * t * t;
-  };
-  /** The same on the mirrored curve, for the target xm = 1 − x. */
-  const refineHigh = (xm: number, s0: number): number => {
-    const step = householderStep(ma, mb, mc, xm, s0);
-    let s = s0 - step;
-    if (!(Math.abs(step) <= ACCEPT * s)) s = solvePoly(ma, mb, mc, xm, s);
-    const t = 1 - s;
-    return 1 - (3 * s * t * (t * my1 + s * my2) + s * s * s);
-  };
-
   /** Every input: the ends and outside, NaN, the inflection window, tiny distances to the ends. */
   const general = (x: number): number => {
     if (!(x > 0 && x < 1)) {
@@ -363,7 +367,10 @@ function exactEasing(
     } else {
       if (seg === NO_TABLE) ({ seg, cell } = guessTable(a, b, c));
       const guess = tableGuess(seg, cell, x);
-      y = x <= split ? refineLow(x, guess) : refineHigh(1 - x, 1 - guess);
+      y =
+        x <= split
+          ? refine(a, b, c, y1, y2, x, guess)
+          : 1 - refine(ma, mb, mc, my1, my2, 1 - x, 1 - guess);
     }
     return huge ? finite(y) : y;
   };
@@ -380,14 +387,14 @@ function exactEasing(
       if (x <= split) {
         const step = householderStep(a, b, c, x, g);
         const t = g - step;
-        if (!(Math.abs(step) <= ACCEPT * t)) return refineLow(x, t);
+        if (!(Math.abs(step) <= ACCEPT * t)) return refine(a, b, c, y1, y2, x, t);
         const s = 1 - t;
         return 3 * t * s * (s * y1 + t * y2) + t * t * t;
       }
       const sg = 1 - g;
       const step = householderStep(ma, mb, mc, 1 - x, sg);
       const s = sg - step;
-      if (!(Math.abs(step) <= ACCEPT * s)) return refineHigh(1 - x, s);
+      if (!(Math.abs(step) <= ACCEPT * s)) return 1 - refine(ma, mb, mc, my1, my2, 1 - x, s);
       const t = 1 - s;
       return 1 - (3 * s * t * (t * my1 + s * my2) + s * s * s);
     }
