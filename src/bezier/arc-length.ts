@@ -73,9 +73,28 @@ const b3 = zeros(3);
  */
 function kinematics(f: Flat, i: number, t: number, out: number[], o: number): void {
   const n = f.deg[i];
-  evalFlat(f.hod, f.hoff[i], Math.max(n - 1, 0), t, b1);
-  evalFlat(f.hod2, f.h2off[i], Math.max(n - 2, 0), t, b2);
-  evalFlat(f.hod3, f.h3off[i], Math.max(n - 3, 0), t, b3);
+  if (n === 3) {
+    // Cubic: B′ quadratic, B″ linear, B‴ constant, inline.
+    const h = f.hod;
+    const ho = f.hoff[i];
+    const r = f.hod2;
+    const ro = f.h2off[i];
+    const q = f.hod3;
+    const qo = f.h3off[i];
+    const s = 1 - t;
+    const a = s * s;
+    const b = 2 * s * t;
+    const c = t * t;
+    for (let k = 0; k < 3; k++) {
+      b1[k] = a * h[ho + k] + b * h[ho + 3 + k] + c * h[ho + 6 + k];
+      b2[k] = s * r[ro + k] + t * r[ro + 3 + k];
+      b3[k] = q[qo + k];
+    }
+  } else {
+    evalFlat(f.hod, f.hoff[i], Math.max(n - 1, 0), t, b1);
+    evalFlat(f.hod2, f.h2off[i], Math.max(n - 2, 0), t, b2);
+    evalFlat(f.hod3, f.h3off[i], Math.max(n - 3, 0), t, b3);
+  }
   const vv = b1[0] * b1[0] + b1[1] * b1[1] + b1[2] * b1[2];
   const v = Math.sqrt(vv);
   const d = b1[0] * b2[0] + b1[1] * b2[1] + b1[2] * b2[2];
@@ -213,7 +232,8 @@ function refine(
   if ((lengthOk && (inverseOk || zeroA || zeroB)) || depth >= MAX_DEPTH) {
     let flag = 0;
     if (!inverseOk) flag = zeroA && !zeroB ? 1 : zeroB && !zeroA ? 2 : 3;
-    if (flag === 0) septic(ds, dt, kin, ka, kin, kb, hc);
+    // The inverse was built with W for ds; |ds − W| ≤ accuracy/2 × W changes it by far less than
+    // the tolerance, so it is kept (u is normalized by the accepted ds).
     push(r.b, i, s0, ds, ta, dt, flag);
     return ds;
   }
