@@ -118,6 +118,24 @@ const BACKWARD: ComputeTimingOptions = { playbackRate: -1 };
 const FORWARD_CHROMIUM: ComputeTimingOptions = { playbackRate: 1, compat: 'chromium' };
 const BACKWARD_CHROMIUM: ComputeTimingOptions = { playbackRate: -1, compat: 'chromium' };
 
+type BeforeFlagEasing = (x: number, before?: boolean) => number;
+
+// One row of the active array's struct of arrays.
+const F_START = 0;
+const F_RATE = 1;
+const F_LO = 2;
+const F_HI = 3;
+const F_DELAY = 4;
+const F_DURATION = 5;
+const F_ITERATION_START = 6;
+const F_ACTIVE_DURATION = 7;
+const F_A = 8;
+const F_B = 9;
+const F_ITERATION = 10;
+/** 0: full path next time; else 1 | direction << 1 | listened events << 3. */
+const F_FLAGS = 11;
+const STRIDE = 12;
+
 const DIRECTION_CODE = { normal: 0, reverse: 1, alternate: 2, 'alternate-reverse': 3 } as const;
 
 function abortError(): Error {
@@ -159,7 +177,6 @@ export class Tween {
   /** @internal */ _wake = 0;
 
   // The fast path's copy of the timing.
-  /** @internal */ _fast = false;
   /** @internal */ _lo = 0;
   /** @internal */ _hi = 0;
   /** @internal */ _delay = 0;
@@ -168,12 +185,6 @@ export class Tween {
   /** @internal */ _activeDuration = 0;
   /** @internal */ _direction = 0;
   /** @internal */ _easing: (x: number, before?: boolean) => number;
-  // The direct write of a one-number two-keyframe linear keyframe effect (most tweens):
-  // `_target[_key] = lerp(_a, _b, progress)` inline in the hot loop, no call, no boxing.
-  /** @internal */ _target: Record<string, unknown> | null = null;
-  /** @internal */ _key = '';
-  /** @internal */ _a = 0;
-  /** @internal */ _b = 0;
 
   // Sampling state.
   /** @internal */ _iteration = Number.NaN;
@@ -243,6 +254,7 @@ export class Tween {
       typeError('Tween', 'callback', 'a function or undefined', callback);
     }
     this._listens = callback ? this._listens | bit : this._listens & ~bit;
+    this.scheduler._unfast(this);
   }
 
   /**
@@ -474,8 +486,6 @@ export class Tween {
     // The active interval (beforeActive, activeAfter) of web-animations-1 §4.6.7, open.
     this._lo = Math.max(Math.min(t.delay, end), 0);
     this._hi = Math.max(Math.min(t.delay + t.activeDuration, end), 0);
-    this._fast = false;
-    this._target = null;
   }
 
   /** @internal Silently sets the current time (web-animations-1 §4.4.3). */
@@ -579,6 +589,11 @@ export class Scheduler {
   private _stepCount = 0;
 
   private readonly _active: Tween[] = [];
+  // The active array's struct-of-arrays copy, row i for _active[i] (see _setFast).
+  private _data = new Float64Array(64 * STRIDE);
+  private readonly _easings: BeforeFlagEasing[] = [];
+  private readonly _targets: (Record<string, unknown> | null)[] = [];
+  private readonly _keys: string[] = [];
   private readonly _heap: Tween[] = [];
   private readonly _pending: Tween[] = [];
   private readonly _queue: (Tween | null)[] = [];
@@ -821,29 +836,49 @@ export class Scheduler {
     }
   }
 
-  /** The hot loop: every active tween, fast path inside the active interval. */
+  /**
+   * The hot loop over the dense active array. The fast path reads only the struct-of-arrays
+   * copy (`_data`, one cache-friendly row of STRIDE doubles per slot, plus the easing, target
+   * and key columns) and the target object; it touches the Tween object only to queue events.
+   */
   private _sampleActive(): void {
     const time = this.time;
     const active = this._active;
     for (let i = 0; i < active.length; i++) {
-      const tween = active[i] as Tween;
-      const local = (time - tween._start) * tween._rate;
-      if (tween._fast && local > tween._lo && local < tween._hi) {
+      const data = this._data;
+      const o = i * STRIDE;
+      const flags = data[o + F_FLAGS] as number;
+      if (flags !== 0) {
+        const local = (time - (data[o + F_START] as number)) * (data[o + F_RATE] as number);
         // web-animations-1 §4.8–§4.10 in the active phase, spec rules (equal to computeTiming).
-        const activeTime = local - tween._delay;
-        if (activeTime < tween._activeDuration) {
-          const overall = activeTime / tween._duration + tween._iterationStart;
+        const activeTime = local - (data[o + F_DELAY] as number);
+        if (
+          local > (data[o + F_LO] as number) &&
+          local < (data[o + F_HI] as number) &&
+          activeTime < (data[o + F_ACTIVE_DURATION] as number)
+        ) {
+          const overall =
+            activeTime / (data[o + F_DURATION] as number) + (data[o + F_ITERATION_START] as number);
           const simple = overall % 1;
           const iteration = Math.floor(overall);
-          const d = tween._direction;
+          const d = (flags >> 1) & 3;
           const reversed = d === 1 || (d > 1 && (iteration % 2 !== 0) === (d === 2));
-          const progress = tween._easing(reversed ? 1 - simple : simple, false);
-          const target = tween._target;
+          const progress = (this._easings[i] as BeforeFlagEasing)(
+            reversed ? 1 - simple : simple,
+            false,
+          );
+          const target = this._targets[i] as Record<string, unknown> | null;
           if (target !== null) {
-            target[tween._key] = tween._a * (1 - progress) + tween._b * progress;
+            target[this._keys[i] as string] =
+              (data[o + F_A] as number) * (1 - progress) + (data[o + F_B] as number) * progress;
           } else {
+            const tween = active[i] as Tween;
             try {
-              tween._effect.apply(progress, iteration, tween._rate >= 0 !== reversed);
+              tween._effect.apply(
+                progress,
+                iteration,
+                (data[o + F_RATE] as number) >= 0 !== reversed,
+              );
             } catch (error) {
               this._fail(tween, error);
               i--;
@@ -851,17 +886,51 @@ export class Scheduler {
             }
           }
           let events = EV_UPDATE;
-          if (iteration !== tween._iteration) {
-            tween._iteration = iteration;
+          if (iteration !== data[o + F_ITERATION]) {
+            data[o + F_ITERATION] = iteration;
+            (active[i] as Tween)._iteration = iteration;
             events |= EV_REPEAT;
           }
-          events &= tween._listens;
-          if (events !== 0) this._enqueue(tween, events);
+          events &= flags >> 3;
+          if (events !== 0) this._enqueue(active[i] as Tween, events);
           continue;
         }
       }
-      if (this._sampleSlow(tween, time)) i--;
+      if (this._sampleSlow(active[i] as Tween, time)) i--;
     }
+  }
+
+  /** Copies a tween's timing into its struct-of-arrays row and turns its fast path on. */
+  private _setFast(
+    tween: Tween,
+    target: Record<string, unknown> | null,
+    key: string,
+    a: number,
+    b: number,
+  ): void {
+    const i = tween._index;
+    const o = i * STRIDE;
+    const data = this._data;
+    data[o + F_START] = tween._start;
+    data[o + F_RATE] = tween._rate;
+    data[o + F_LO] = tween._lo;
+    data[o + F_HI] = tween._hi;
+    data[o + F_DELAY] = tween._delay;
+    data[o + F_DURATION] = tween._duration;
+    data[o + F_ITERATION_START] = tween._iterationStart;
+    data[o + F_ACTIVE_DURATION] = tween._activeDuration;
+    data[o + F_A] = a;
+    data[o + F_B] = b;
+    data[o + F_ITERATION] = tween._iteration;
+    data[o + F_FLAGS] = 1 | (tween._direction << 1) | (tween._listens << 3);
+    this._easings[i] = tween._easing;
+    this._targets[i] = target;
+    this._keys[i] = key;
+  }
+
+  /** @internal The tween's cached row is stale: its next sample takes the full path. */
+  _unfast(tween: Tween): void {
+    if (tween._where === ACTIVE) this._data[tween._index * STRIDE + F_FLAGS] = 0;
   }
 
   /**
@@ -925,16 +994,18 @@ export class Scheduler {
       this._remove(tween); // paused or held: nothing changes until a control call
       leaves = true;
     } else if (out.phase === 'active') {
-      tween._fast = this._compat === undefined;
-      const effect = tween._effect;
-      if (effect instanceof KeyframeEffect) {
-        const direct = effect.direct();
+      if (this._compat === undefined) {
+        const effect = tween._effect;
+        const direct = effect instanceof KeyframeEffect ? effect.direct() : undefined;
         if (direct !== undefined) {
-          tween._target = effect.target as Record<string, unknown>;
-          tween._key = direct.key;
-          tween._a = direct.values[0] as number;
-          tween._b = direct.values[1] as number;
-        }
+          this._setFast(
+            tween,
+            (effect as KeyframeEffect).target as Record<string, unknown>,
+            direct.key,
+            direct.values[0] as number,
+            direct.values[1] as number,
+          );
+        } else this._setFast(tween, null, '', 0, 0);
       }
     } else {
       // Before or after the active interval: nothing changes until a boundary.
@@ -1047,7 +1118,6 @@ export class Scheduler {
   /** @internal Queues a play for the next tick. */
   _enqueuePending(tween: Tween): void {
     this._remove(tween);
-    tween._fast = false;
     tween._where = PENDING;
     tween._index = this._pending.length;
     this._pending.push(tween);
@@ -1056,7 +1126,7 @@ export class Scheduler {
 
   /** @internal The tween must be sampled on the next tick (it changed). */
   _resample(tween: Tween): void {
-    tween._fast = false;
+    this._unfast(tween);
     if (tween._where === PENDING) return;
     if (tween._where === SLEEPING) this._remove(tween);
     if (tween._where === NOWHERE) {
@@ -1067,10 +1137,19 @@ export class Scheduler {
 
   private _add(tween: Tween): void {
     if (tween._where === ACTIVE) return;
+    const i = this._active.length;
     tween._where = ACTIVE;
-    tween._index = this._active.length;
-    tween._fast = false;
+    tween._index = i;
     this._active.push(tween);
+    this._easings.push(tween._easing);
+    this._targets.push(null);
+    this._keys.push('');
+    if ((i + 1) * STRIDE > this._data.length) {
+      const grown = new Float64Array(this._data.length * 2);
+      grown.set(this._data);
+      this._data = grown;
+    }
+    this._data[i * STRIDE + F_FLAGS] = 0;
     this._wakeClock();
   }
 
@@ -1080,18 +1159,33 @@ export class Scheduler {
     if (where === NOWHERE) return;
     const index = tween._index;
     if (where === SLEEPING) this._heapRemove(index);
-    else {
-      const list = where === ACTIVE ? this._active : this._pending;
+    else if (where === PENDING) {
+      const list = this._pending;
       if (list[index] !== tween) return;
       const last = list.pop() as Tween;
       if (last !== tween) {
         list[index] = last;
         last._index = index;
       }
+    } else {
+      const list = this._active;
+      if (list[index] !== tween) return;
+      const lastIndex = list.length - 1;
+      const last = list.pop() as Tween;
+      const easing = this._easings.pop() as BeforeFlagEasing;
+      const target = this._targets.pop() as Record<string, unknown> | null;
+      const key = this._keys.pop() as string;
+      if (last !== tween) {
+        list[index] = last;
+        last._index = index;
+        this._easings[index] = easing;
+        this._targets[index] = target;
+        this._keys[index] = key;
+        this._data.copyWithin(index * STRIDE, lastIndex * STRIDE, lastIndex * STRIDE + STRIDE);
+      }
     }
     tween._where = NOWHERE;
     tween._index = -1;
-    tween._fast = false;
   }
 
   // A binary min-heap on `_wake`, each tween knowing its index (so removal is O(log n)).
