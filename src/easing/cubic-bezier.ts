@@ -335,28 +335,59 @@ function exactEasing(
   const c = 3 * x1;
   const b = 3 * x2 - 6 * x1;
   const a = 1 + 3 * x1 - 3 * x2;
-  const mc = 3 * (1 - x2);
-  const mb = 3 * (1 - x1) - 6 * (1 - x2);
-  const ma = 1 + 3 * (1 - x2) - 3 * (1 - x1);
-  const my1 = 1 - y2;
-  const my2 = 1 - y1;
+  const inf = inflection(a, b, c, x1, x2);
+  const huge = !(Math.abs(y1) <= 2 ** 1000 && Math.abs(y2) <= 2 ** 1000);
+  // Every number the closures need lives in one unboxed double array: captured doubles would
+  // each be a heap number, and allocating them was most of the construction cost.
+  //   0 a, 1 b, 2 c, 3 y1, 4 y2: the curve; 5 ma, 6 mb, 7 mc, 8 my1, 9 my2: the mirrored curve;
+  //   10 split: mirror above this x. Where x'(1) = 3(1 − x2) ≥ 1.5 the plain residual stays
+  //      well conditioned up to the far end, so only the last 2^-20 is mirrored;
+  //   11, 12: the inflection window [k11 − k12, k11 + k12], empty when there is none;
+  //   13 g0, 14 g1: the extension slopes.
+  const k = [
+    a,
+    b,
+    c,
+    y1,
+    y2,
+    1 + 3 * (1 - x2) - 3 * (1 - x1),
+    3 * (1 - x1) - 6 * (1 - x2),
+    3 * (1 - x2),
+    1 - y2,
+    1 - y1,
+    x2 <= 0.5 ? 1 - TINY : 0.5,
+    inf === undefined ? 2 : inf.x0,
+    inf === undefined ? -1 : inf.window,
+    g0,
+    g1,
+  ];
   // The guess table is built on the first call inside the fast-path range, so a curve that is
   // built and never evaluated (or only at its ends) costs no table.
   let seg: number[] = NO_TABLE;
   let cell: number[] = NO_TABLE;
-  const inf = inflection(a, b, c, x1, x2);
-  const huge = !(Math.abs(y1) <= 2 ** 1000 && Math.abs(y2) <= 2 ** 1000);
-  // Where x'(1) = 3(1 − x2) ≥ 1.5 the plain residual stays well conditioned up to the far end,
-  // so the fast path mirrors only above 1 − 2^-20 (and the branch is always predicted).
-  const split = x2 <= 0.5 ? 1 - TINY : 0.5;
 
   /** Every input: the ends and outside, NaN, the inflection window, tiny distances to the ends. */
   const general = (x: number): number => {
     if (!(x > 0 && x < 1)) {
-      if (x <= 0) return x === 0 || g0 === 0 ? 0 : finite(0 + g0 * x);
-      if (x >= 1) return x === 1 || g1 === 0 ? 1 : finite(1 + g1 * (x - 1));
+      const s0 = k[13] as number;
+      const s1 = k[14] as number;
+      if (x <= 0) return x === 0 || s0 === 0 ? 0 : finite(0 + s0 * x);
+      if (x >= 1) return x === 1 || s1 === 0 ? 1 : finite(1 + s1 * (x - 1));
       return x; // NaN
     }
+    const [a, b, c, y1, y2, ma, mb, mc, my1, my2, split] = k as [
+      number,
+      number,
+      number,
+      number,
+      number,
+      number,
+      number,
+      number,
+      number,
+      number,
+      number,
+    ];
     let y: number;
     if (inf !== undefined && Math.abs(x - inf.x0) <= inf.window) {
       y = bernstein(y1, y2, inf.t0 + solveInflection(inf, x));
@@ -375,28 +406,32 @@ function exactEasing(
     return huge ? finite(y) : y;
   };
   if (huge) return general;
-  // The inflection window [x0 − w, x0 + w] (empty when there is none) goes to `general`.
-  const wx = inf === undefined ? 2 : inf.x0;
-  const ww = inf === undefined ? -1 : inf.window;
 
   // The hot path: table guess, one Householder step, accepted when the step was tiny. Kept
   // small so that V8 inlines it into the caller's loop; everything else goes to `general`.
   return (x: number): number => {
-    if (x > TINY && x < 1 - TINY && seg !== NO_TABLE && !(Math.abs(x - wx) <= ww)) {
+    if (
+      x > TINY &&
+      x < 1 - TINY &&
+      seg !== NO_TABLE &&
+      !(Math.abs(x - (k[11] as number)) <= (k[12] as number))
+    ) {
       const g = tableGuess(seg, cell, x);
-      if (x <= split) {
-        const step = householderStep(a, b, c, x, g);
-        const t = g - step;
-        if (!(Math.abs(step) <= ACCEPT * t)) return refine(a, b, c, y1, y2, x, t);
-        const s = 1 - t;
-        return 3 * t * s * (s * y1 + t * y2) + t * t * t;
-      }
-      const sg = 1 - g;
-      const step = householderStep(ma, mb, mc, 1 - x, sg);
-      const s = sg - step;
-      if (!(Math.abs(step) <= ACCEPT * s)) return 1 - refine(ma, mb, mc, my1, my2, 1 - x, s);
-      const t = 1 - s;
-      return 1 - (3 * s * t * (t * my1 + s * my2) + s * s * s);
+      // o = 0: solve x(t) = x; o = 5: the mirrored curve for 1 − x, and y = 1 − ỹ.
+      const low = x <= (k[10] as number);
+      const o = low ? 0 : 5;
+      const xt = low ? x : 1 - x;
+      const a = k[o] as number;
+      const b = k[o + 1] as number;
+      const c = k[o + 2] as number;
+      const t0 = low ? g : 1 - g;
+      const step = householderStep(a, b, c, xt, t0);
+      const t = t0 - step;
+      const y =
+        Math.abs(step) <= ACCEPT * t
+          ? bernstein(k[o + 3] as number, k[o + 4] as number, t)
+          : refine(a, b, c, k[o + 3] as number, k[o + 4] as number, xt, t);
+      return low ? y : 1 - y;
     }
     return general(x);
   };
