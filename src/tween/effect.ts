@@ -34,16 +34,3 @@ export interface Effect {
    */
   attach?(invalidate: () => void): void;
 }
-
-/**
- * Whether an effect's iteration runs in reverse (web-animations-1 §4.9.1, spec rules): for
- * `alternate` the odd iterations, for `alternate-reverse` the even ones; an infinite iteration
- * counts as forwards.
- */
-export function isReversedIteration(direction: string, iteration: number): boolean {
-  if (direction === 'normal') return false;
-  if (direction === 'reverse') return true;
-  if (iteration === Number.POSITIVE_INFINITY) return false;
-  const odd = iteration % 2 !== 0;
-  return direction === 'alternate' ? odd : !odd;
-}

@@ -539,13 +539,4 @@ export class KeyframeEffect implements Effect {
     const channels = this.channels;
     for (let i = channels.length - 1; i >= 0; i--) (channels[i] as Channel).restore(this.record);
   }
-
-  /** The current value of `key` at iteration progress p (a copy for arrays), or undefined. */
-  valueAt(key: string, p: number): KeyframeValue | undefined {
-    const channel = this.channels.find((c) => c.key === key);
-    if (!channel) return undefined;
-    if (!channel.captured) channel.capture(this.record);
-    if (channel.dim === 0) return channel.valueAt(p);
-    return Array.from({ length: channel.dim }, (_, k) => channel.valueAt(p, k));
-  }
 }

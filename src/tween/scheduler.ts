@@ -844,8 +844,12 @@ export class Scheduler {
   private _sampleActive(): void {
     const time = this.time;
     const active = this._active;
+    // Neither the full path nor an effect can add to the active array (or grow `_data`).
+    const data = this._data;
+    const easings = this._easings;
+    const targets = this._targets;
+    const keys = this._keys;
     for (let i = 0; i < active.length; i++) {
-      const data = this._data;
       const o = i * STRIDE;
       const flags = data[o + F_FLAGS] as number;
       if (flags !== 0) {
@@ -859,17 +863,16 @@ export class Scheduler {
         ) {
           const overall =
             activeTime / (data[o + F_DURATION] as number) + (data[o + F_ITERATION_START] as number);
-          const simple = overall % 1;
+          // overall ≥ 0 and finite here, where overall − floor(overall) is exact and equals the
+          // spec's overall % 1 (a C call in V8) bit for bit.
           const iteration = Math.floor(overall);
+          const simple = overall - iteration;
           const d = (flags >> 1) & 3;
           const reversed = d === 1 || (d > 1 && (iteration % 2 !== 0) === (d === 2));
-          const progress = (this._easings[i] as BeforeFlagEasing)(
-            reversed ? 1 - simple : simple,
-            false,
-          );
-          const target = this._targets[i] as Record<string, unknown> | null;
+          const progress = (easings[i] as BeforeFlagEasing)(reversed ? 1 - simple : simple, false);
+          const target = targets[i] as Record<string, unknown> | null;
           if (target !== null) {
-            target[this._keys[i] as string] =
+            target[keys[i] as string] =
               (data[o + F_A] as number) * (1 - progress) + (data[o + F_B] as number) * progress;
           } else {
             const tween = active[i] as Tween;
