@@ -3,10 +3,16 @@
  * 2D). The public functions validate plain points once, flatten them, and run these.
  */
 
-/** A packed array of n zeros (plain arrays of doubles allocate far faster than typed arrays). */
+/**
+ * A packed array of n zeros with double elements (plain arrays of doubles allocate far faster
+ * than small typed arrays). It starts with a non-integer so V8 stores it as unboxed doubles from
+ * the start: integer coordinates would otherwise leave it in small-integer form, and kernels fed
+ * both forms become polymorphic and slower.
+ */
 export function zeros(n: number): number[] {
   const a: number[] = [];
-  for (let i = 0; i < n; i++) a.push(0);
+  for (let i = 0; i < n; i++) a.push(0.5);
+  for (let i = 0; i < n; i++) a[i] = 0;
   return a;
 }
 

@@ -2,7 +2,7 @@
  * Nearest point on a curve or a path, exact in 2D and 3D.
  */
 import { assertFinite, rangeError, typeError } from '../internal/assert';
-import { bernsteinRoots } from '../internal/roots';
+import { bernsteinRoots, bernsteinValue } from '../internal/roots';
 import { bernsteinProduct } from './kernel';
 import type { AccuracyOptions, BezierPath, Curve, Point } from './types';
 import { curveDimension, makePoint, pointDimension, readAccuracy } from './validate';
@@ -28,10 +28,7 @@ export interface NearestOptions extends AccuracyOptions {
 }
 
 function evalCoord(c: readonly number[], t: number): number {
-  const w = c.slice();
-  const s = 1 - t;
-  for (let r = w.length - 1; r > 0; r--) for (let i = 0; i < r; i++) w[i] = w[i] * s + w[i + 1] * t;
-  return w[0];
+  return bernsteinValue(c, t);
 }
 
 /** Core: nearest point of a validated curve (coordinate arrays) to (px, py, pz). */
@@ -43,7 +40,8 @@ function solve(xs: number[][], q: readonly number[]): { t: number; d: number } {
     // the interior critical points of the squared distance.
     let f: Float64Array | number[] | undefined;
     for (let k = 0; k < xs.length; k++) {
-      const a = xs[k].map((v) => v - q[k]);
+      const a: number[] = [];
+      for (let i = 0; i <= n; i++) a.push(xs[k][i] - q[k]);
       const d: number[] = [];
       for (let i = 0; i < n; i++) d.push(n * (xs[k][i + 1] - xs[k][i]));
       const p = bernsteinProduct(a, d);
@@ -69,9 +67,15 @@ function solve(xs: number[][], q: readonly number[]): { t: number; d: number } {
 }
 
 function coords(curve: readonly Point[], dim: 2 | 3): number[][] {
-  const out = [curve.map((p) => p.x), curve.map((p) => p.y)];
-  if (dim === 3) out.push(curve.map((p) => p.z ?? 0));
-  return out;
+  const xs: number[] = [];
+  const ys: number[] = [];
+  const zs: number[] = [];
+  for (const p of curve) {
+    xs.push(p.x);
+    ys.push(p.y);
+    zs.push(p.z ?? 0);
+  }
+  return dim === 3 ? [xs, ys, zs] : [xs, ys];
 }
 
 /**

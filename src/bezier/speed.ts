@@ -1,7 +1,10 @@
 /**
  * The speed |B′(t)| of one flat segment and the parameters where it is stationary.
  */
-import { bernsteinRoots } from '../internal/roots';
+import { bernsteinRoots, cubicRoots01 } from '../internal/roots';
+
+const roots: number[] = [];
+
 import type { Flat } from './flat';
 import { bernsteinProduct, evalFlat, zeros } from './kernel';
 
@@ -43,8 +46,9 @@ export function speedBreaks(f: Flat, i: number): number[] {
     const q1r1 = h[o + 3] * r[p + 3] + h[o + 4] * r[p + 4] + h[o + 5] * r[p + 5];
     const q2r0 = h[o + 6] * r[p] + h[o + 7] * r[p + 1] + h[o + 8] * r[p + 2];
     const q2r1 = h[o + 6] * r[p + 3] + h[o + 7] * r[p + 4] + h[o + 8] * r[p + 5];
-    const dot = [q0r0, (2 * q1r0 + q0r1) / 3, (q2r0 + 2 * q1r1) / 3, q2r1];
-    for (const t of bernsteinRoots(dot)) if (t > 1e-12 && t < 1 - 1e-12) out.push(t);
+    cubicRoots01(q0r0, (2 * q1r0 + q0r1) / 3, (q2r0 + 2 * q1r1) / 3, q2r1, roots);
+    for (const t of roots) if (t > 1e-12 && t < 1 - 1e-12) out.push(t);
+    roots.length = 0;
   } else if (n >= 2) {
     const ho = f.hoff[i];
     const h2o = f.h2off[i];

@@ -28,6 +28,11 @@ export function solveQuadratic(a: number, b: number, c: number, out: number[] = 
   return out;
 }
 
+/** Sort comparator (top level: no closure per call). */
+function ascending(p: number, q: number): number {
+  return p - q;
+}
+
 /** Scratch for De Casteljau evaluation (grown on demand; JS is single-threaded here). */
 const work: number[] = [];
 
@@ -57,9 +62,10 @@ export function bernsteinRoots(c: ArrayLike<number>): number[] {
   for (let i = 0; i < c.length; i++) scale = Math.max(scale, Math.abs(c[i]));
   const out: number[] = [];
   if (scale === 0 || c.length < 2) return out;
+  if (c.length === 4) return cubicRoots01(c[0], c[1], c[2], c[3], out);
   budget.nodes = 0;
   isolate(Array.from(c as ArrayLike<number>), 0, 1, scale, out, 0);
-  out.sort((p, q) => p - q);
+  out.sort(ascending);
   const unique: number[] = [];
   for (const r of out) {
     const last = unique[unique.length - 1];
@@ -161,6 +167,100 @@ function illinois(c: number[]): number {
     // to rounding.
     if (hi - lo <= 1e-16) return u;
     polish = step <= 1e-12 * Math.max(u, 1e-300);
+  }
+  return u;
+}
+
+/**
+ * Roots in [0, 1] of the cubic Bernstein polynomial c₀(1−u)³ + 3c₁(1−u)²u + 3c₂(1−u)u² + c₃u³,
+ * ascending, appended to `out`. The stationary points (roots of the derivative, by the
+ * cancellation-free quadratic formula) cut [0, 1] into monotone pieces; each piece with a sign
+ * change holds exactly one root, found by Newton's method kept in the bracket. Allocation-free
+ * apart from `out`; the fast path behind `bernsteinRoots` for cubics.
+ */
+export function cubicRoots01(
+  c0: number,
+  c1: number,
+  c2: number,
+  c3: number,
+  out: number[],
+): number[] {
+  const scale = Math.max(Math.abs(c0), Math.abs(c1), Math.abs(c2), Math.abs(c3));
+  if (scale === 0) return out;
+  const a0 = c0 / scale;
+  const a1 = c1 / scale;
+  const a2 = c2 / scale;
+  const a3 = c3 / scale;
+  // f′/3 in Bernstein form: d0 = a1 − a0, d1 = a2 − a1, d2 = a3 − a2; power form A u² + B u + C.
+  const d0 = a1 - a0;
+  const d1 = a2 - a1;
+  const d2 = a3 - a2;
+  cuts.length = 0;
+  solveQuadratic(d0 - 2 * d1 + d2, 2 * (d1 - d0), d0, cuts);
+  let e1 = 2;
+  let e2 = 2;
+  for (const r of cuts) {
+    if (r > 0 && r < 1) {
+      if (r < e1) {
+        e2 = e1;
+        e1 = r;
+      } else if (r < e2) e2 = r;
+    }
+  }
+  K[0] = a0;
+  K[1] = a1;
+  K[2] = a2;
+  K[3] = a3;
+  let lo = 0;
+  let flo = a0;
+  if (flo === 0) out.push(0);
+  for (let k = 0; k < 3; k++) {
+    const hiEdge = k === 0 ? e1 : k === 1 ? e2 : 1;
+    if (hiEdge > 1) continue;
+    const fhi = cubicValue(hiEdge);
+    if (fhi === 0) {
+      if (hiEdge > lo || lo === 0) out.push(hiEdge);
+    } else if (flo !== 0 && flo > 0 !== fhi > 0) {
+      out.push(bracketedNewton(lo, hiEdge, flo > 0));
+    }
+    lo = hiEdge;
+    flo = fhi;
+  }
+  return out;
+}
+
+/** Coefficients of the cubic being solved by `cubicRoots01` (no closures on the hot path). */
+const K = [0, 0, 0, 0];
+
+function cubicValue(u: number): number {
+  const s = 1 - u;
+  return s * s * s * K[0] + 3 * s * s * u * K[1] + 3 * s * u * u * K[2] + u * u * u * K[3];
+}
+
+function cubicSlope(u: number): number {
+  const s = 1 - u;
+  return 3 * (s * s * (K[1] - K[0]) + 2 * s * u * (K[2] - K[1]) + u * u * (K[3] - K[2]));
+}
+
+const cuts: number[] = [];
+
+/** Newton on a monotone bracket [lo, hi] of the cubic in K, f(lo) of sign `lowPositive`, bisection fallback. */
+function bracketedNewton(lo: number, hi: number, lowPositive: boolean): number {
+  let u = 0.5 * (lo + hi);
+  let polish = false;
+  for (let it = 0; it < 100; it++) {
+    const v = cubicValue(u);
+    if (v === 0) return u;
+    if (v > 0 === lowPositive) lo = u;
+    else hi = u;
+    const d = cubicSlope(u);
+    const next = d !== 0 ? u - v / d : Number.NaN;
+    if (polish) return next >= lo && next <= hi ? next : u;
+    const inside = next > lo && next < hi;
+    const step = Math.abs((inside ? next : 0.5 * (lo + hi)) - u);
+    u = inside ? next : 0.5 * (lo + hi);
+    if (hi - lo <= 1e-16) return u;
+    polish = inside && step <= 1e-12 * Math.max(u, 1e-300);
   }
   return u;
 }
