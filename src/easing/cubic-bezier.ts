@@ -72,7 +72,7 @@ function smallRootGuess(a: number, b: number, c: number, x: number): number {
 }
 
 /**
- * The t in [lo, hi] with ((a·t + b)·t + c)·t = x, for a non-decreasing cubic: safeguarded
+ * The t in [0, 1] with ((a·t + b)·t + c)·t = x, for a non-decreasing cubic: safeguarded
  * Halley iteration (a step that leaves the bracket is replaced by bisection), stopping when the
  * step in t is below one unit in the last place. It never evaluates outside the bracket, so it
  * cannot converge to a root outside [0, 1].
@@ -82,7 +82,7 @@ function solvePoly(a: number, b: number, c: number, x: number, guess: number): n
   let hi = 1;
   // Below 2^-20 the table's guess is on the wrong scale whenever a higher power of t dominates
   // (x1 ≈ 0), so the one-term balance is used; it is within a factor 3 of the root there.
-  let t = guess > 0 && guess < 1 && x > 2 ** -20 ? guess : smallRootGuess(a, b, c, x);
+  let t = guess > 0 && guess < 1 && x > TINY ? guess : smallRootGuess(a, b, c, x);
   for (let i = 0; i < MAX_STEPS; i++) {
     const f = ((a * t + b) * t + c) * t - x;
     if (f < 0) lo = t;
@@ -170,6 +170,12 @@ interface Inflection {
 /** Slope threshold below which the interior inflection gets its own solve. */
 const FLAT_SLOPE = 0.25;
 
+/**
+ * The interior inflection t0 = −b/(3a) of x(t) when the slope there, P = x'(t0), is below
+ * FLAT_SLOPE: x(t0), P and Q = x''(t0)/2 in double-double from the exact coefficients (the
+ * power-basis coefficients in double would already carry ~1e-16 errors, which a slope of 1e-6
+ * turns into 1e-10 in t). Undefined for every other curve (a cheap double screen first).
+ */
 function inflection(
   ax: number,
   bx: number,
@@ -229,12 +235,12 @@ const ACCEPT = 2 ** -14;
 const TINY = 2 ** -20;
 
 /**
- * The guess table of t(x): knots at t = j/8 with X_j = x(t_j), and on each segment the cubic
+ * The guess table of t(x): knots at t = j/16 with X_j = x(t_j), and on each segment the cubic
  * Hermite interpolant of the inverse, t ≈ t_j + w·(c1 + w·(c2 + w·c3)) with w = x − X_j,
  * matching t and dt/dx = 1/x'(t) at both knots (error ≈ 1e-5 on ordinary curves). Laid out as
  * [X_j, t_j, c1, c2, c3] per segment, then +∞. A segment whose end slope x' is 0 (x1 = 0 or
  * x2 = 1) gets non-finite coefficients, which send its inputs to the safeguarded solve.
- * `cell[k]` is the last segment starting at or below k/16.
+ * `cell[k]` is the last segment starting at or below k/32.
  */
 function guessTable(a: number, b: number, c: number): { seg: number[]; cell: number[] } {
   const h = 1 / SEGMENTS;
@@ -306,8 +312,9 @@ function refine(
 const NO_TABLE: number[] = [];
 
 /**
- * One Householder step of order 3 for f(t) = ((a·t + b)·t + c)·t − x (one division, quartic
- * convergence): t − f·(f'² − f·f''/2) / (f'³ − f·f'·f'' + f²·f'''/6).
+ * The step of Householder's method of order 3 for f(t) = ((a·t + b)·t + c)·t − x (one
+ * division, quartic convergence): f·(f'² − f·f''/2) / (f'³ − f·f'·f'' + f²·f'''/6); the new
+ * iterate is t minus this step.
  */
 function householderStep(a: number, b: number, c: number, x: number, t: number): number {
   const f = ((a * t + b) * t + c) * t - x;
@@ -457,13 +464,17 @@ export function unregisteredCubicBezier(
  * A CSS `cubic-bezier(x1, y1, x2, y2)` easing: y as a function of x on the cubic Bézier curve
  * P0 = (0, 0), P1 = (x1, y1), P2 = (x2, y2), P3 = (1, 1).
  *
- * Default (exact) solver: x(t) = x is solved for t by safeguarded Halley iteration that stops on
- * the step in t (not on a residual in x), from the nearer end (the mirrored curve for x > 1/2),
- * with a double-double residual around a flat interior inflection; y(t) is evaluated in
- * Bernstein form. Measured against a correctly rounded reference (test/easing): max |error in y|
- * ≤ 1e-14 for uniform x, ≤ 1e-12 within 2^-12 of the ends, ≤ 1e-11 on degenerate curves.
- * Exactly 0 at x = 0 and 1 at x = 1; monotone wherever the curve is; NaN in gives NaN out; the
- * output is always finite for finite x.
+ * Default (exact) solver: x(t) = x is solved for t from a per-curve guess table (cubic Hermite
+ * pieces of t(x), built on the first call) and one Householder step of order 3, accepted when
+ * the step is ≤ 2^-14·t; otherwise a safeguarded Halley iteration that keeps a bracket and
+ * stops on the step in t (never on a residual in x). The solve runs from the nearer end (the
+ * mirrored curve near x = 1 where x2 > 1/2), starts from the dominant-term balance within 2^-20
+ * of an end, and uses a double-double residual around a flat interior inflection. y(t) is
+ * evaluated in Bernstein form. Contract, measured against a correctly rounded reference
+ * (test/easing/cubic-bezier.test.ts): max |error in y| ≤ 1e-14 for uniform x (measured 2.5e-15
+ * over 10^6 pairs), ≤ 1e-12 within 2^-12 of the ends (1.8e-15), ≤ 1e-11 on degenerate curves
+ * (4.7e-16). Exactly 0 at x = 0 and 1 at x = 1; non-decreasing wherever the curve is (to
+ * within an ulp at ulp spacing); NaN in gives NaN out; always finite for finite x.
  *
  * Outside [0, 1] the easing continues along the end tangents with the engines' rule (Chromium
  * `InitGradients`): below 0 the slope is y1/x1 if x1 > 0, else y2/x2 if y1 = 0 and x2 > 0,
