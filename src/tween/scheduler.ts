@@ -18,8 +18,10 @@
  *    (created or played since the last tick: their start time resolves now, Web Animations'
  *    pending play) join the dense active array.
  * 3. One pass over the dense active array writes every value. A tween strictly inside its
- *    active interval takes the fast path (the spec's arithmetic inlined, no allocation, no
- *    call but the easing and `effect.apply`); anything at or past a boundary takes the full
+ *    active interval takes the fast path: its timing sits in a struct-of-arrays row (`_data`),
+ *    the spec's arithmetic is inlined, a one-number keyframe effect is written inline
+ *    (`target[key] = lerp(a, b, progress)`), any other effect gets `apply`; no allocation, no
+ *    call but the easing (and `apply`). Anything at or past a boundary takes the full
  *    `computeTiming` path, which also moves the tween: on to the sleep heap (nothing to do until
  *    a known time), out of the scheduler (finished, paused, held at rate 0) or nowhere (still
  *    active). Removal is swap-remove, so a released tween leaves no reference behind.
@@ -38,8 +40,9 @@
  * - Time that jumps backwards or far ahead follows the lag policy: `'none'` passes it through
  *   (the scheduler time stays an affine function of the clock time); `{ threshold, adjusted }`
  *   credits only `adjusted` ms for a step larger than `threshold` or negative.
- * - Tweens with no callbacks, no `finished` and no reference from user code are garbage as
- *   soon as they finish.
+ * - A finished, paused or cancelled tween is in none of the scheduler's arrays: it is garbage
+ *   as soon as user code drops it. A tween in its delay or end delay sleeps in a min-heap keyed
+ *   by its wake time and costs nothing per frame.
  */
 import { assertFinite, assertPositive, rangeError, typeError } from '../internal/assert';
 import { computeTiming, createComputedTiming } from '../timing/compute';
