@@ -47,7 +47,12 @@
 import { assertFinite, assertPositive, rangeError, typeError } from '../internal/assert';
 import { computeTiming, createComputedTiming } from '../timing/compute';
 import { normalizeTiming } from '../timing/normalize';
-import type { ComputedTiming, ComputeTimingOptions, EffectTiming } from '../timing/types';
+import type {
+  ComputedTiming,
+  ComputeTimingOptions,
+  EffectTiming,
+  NormalizedTiming,
+} from '../timing/types';
 import type { Clock } from './clock';
 import type { Effect } from './effect';
 import { KeyframeEffect, type Keyframes } from './keyframes';
@@ -158,6 +163,16 @@ function invalidState(message: string): Error {
 
 function noop(): void {}
 
+/** The before-active boundary max(min(delay, endTime), 0) (web-animations-1 §4.6.7). */
+function beforeActive(t: NormalizedTiming): number {
+  return Math.max(Math.min(t.delay, t.endTime), 0);
+}
+
+/** The active-after boundary max(min(delay + activeDuration, endTime), 0). */
+function activeAfter(t: NormalizedTiming): number {
+  return Math.max(Math.min(t.delay + t.activeDuration, t.endTime), 0);
+}
+
 /**
  * A playing effect: Web Animations' `Animation` (start time, hold time, playback rate, play
  * state, `finished`) with callbacks. Created by `Scheduler.animate` / `Scheduler.play`; the
@@ -180,14 +195,6 @@ export class Tween {
   /** @internal */ _wake = 0;
 
   // The fast path's copy of the timing.
-  /** @internal */ _lo = 0;
-  /** @internal */ _hi = 0;
-  /** @internal */ _delay = 0;
-  /** @internal */ _duration = 0;
-  /** @internal */ _iterationStart = 0;
-  /** @internal */ _activeDuration = 0;
-  /** @internal */ _direction = 0;
-  /** @internal */ _easing: (x: number, before?: boolean) => number;
 
   // Sampling state.
   /** @internal */ _iteration = Number.NaN;
@@ -209,8 +216,6 @@ export class Tween {
     this.scheduler = scheduler;
     this._effect = effect;
     this._rate = playbackRate;
-    this._easing = effect.timing.easing;
-    this._refresh();
     if (effect.attach) effect.attach(() => this.invalidate());
   }
 
@@ -456,7 +461,6 @@ export class Tween {
 
   /** Re-reads `effect.timing` (call after changing it; a timeline does it for you). */
   invalidate(): void {
-    this._refresh();
     this._updateFinished(false);
     this.scheduler._resample(this);
   }
@@ -464,7 +468,6 @@ export class Tween {
   /** @internal Replaces the effect (retarget) and restarts at local time 0 now. */
   _replace(effect: Effect): void {
     this._effect = effect;
-    this._refresh();
     if (effect.attach) effect.attach(() => this.invalidate());
     this._rate = 1;
     this._hold = Number.NaN;
@@ -474,21 +477,6 @@ export class Tween {
     this._previous = Number.NaN;
     if (this._resolve === undefined && this._finished !== undefined) this._finished = undefined;
     this.scheduler._resample(this);
-  }
-
-  /** @internal Copies the timing into the fast path's fields. */
-  _refresh(): void {
-    const t = this._effect.timing;
-    const end = t.endTime;
-    this._easing = t.easing;
-    this._delay = t.delay;
-    this._duration = t.duration;
-    this._iterationStart = t.iterationStart;
-    this._activeDuration = t.activeDuration;
-    this._direction = DIRECTION_CODE[t.direction];
-    // The active interval (beforeActive, activeAfter) of web-animations-1 §4.6.7, open.
-    this._lo = Math.max(Math.min(t.delay, end), 0);
-    this._hi = Math.max(Math.min(t.delay + t.activeDuration, end), 0);
   }
 
   /** @internal Silently sets the current time (web-animations-1 §4.4.3). */
@@ -919,17 +907,18 @@ export class Scheduler {
     const data = this._data;
     data[o + F_START] = tween._start;
     data[o + F_RATE] = tween._rate;
-    data[o + F_LO] = tween._lo;
-    data[o + F_HI] = tween._hi;
-    data[o + F_DELAY] = tween._delay;
-    data[o + F_DURATION] = tween._duration;
-    data[o + F_ITERATION_START] = tween._iterationStart;
-    data[o + F_ACTIVE_DURATION] = tween._activeDuration;
+    const t = tween._effect.timing;
+    data[o + F_LO] = beforeActive(t);
+    data[o + F_HI] = activeAfter(t);
+    data[o + F_DELAY] = t.delay;
+    data[o + F_DURATION] = t.duration;
+    data[o + F_ITERATION_START] = t.iterationStart;
+    data[o + F_ACTIVE_DURATION] = t.activeDuration;
     data[o + F_A] = a;
     data[o + F_B] = b;
     data[o + F_ITERATION] = tween._iteration;
-    data[o + F_FLAGS] = 1 | (tween._direction << 1) | (tween._listens << 3);
-    this._easings[i] = tween._easing;
+    data[o + F_FLAGS] = 1 | (DIRECTION_CODE[t.direction] << 1) | (tween._listens << 3);
+    this._easings[i] = t.easing;
     this._targets[i] = target;
     this._keys[i] = key;
   }
@@ -1017,8 +1006,10 @@ export class Scheduler {
       // Before or after the active interval: nothing changes until a boundary.
       const timing = tween._effect.timing;
       let wakeLocal: number;
-      if (!backwards) wakeLocal = local < tween._lo ? tween._lo : timing.endTime;
-      else wakeLocal = local > tween._hi ? tween._hi : 0;
+      const lo = beforeActive(timing);
+      const hi = activeAfter(timing);
+      if (!backwards) wakeLocal = local < lo ? lo : timing.endTime;
+      else wakeLocal = local > hi ? hi : 0;
       const wake = tween._start + wakeLocal / rate;
       if (wake > time) {
         this._remove(tween);
@@ -1147,7 +1138,7 @@ export class Scheduler {
     tween._where = ACTIVE;
     tween._index = i;
     this._active.push(tween);
-    this._easings.push(tween._easing);
+    this._easings.push(tween._effect.timing.easing);
     this._targets.push(null);
     this._keys.push('');
     if ((i + 1) * STRIDE > this._data.length) {
