@@ -272,15 +272,17 @@ function gl4(f: Flat, i: number, a: number, b: number): number {
  * Method: each segment is cut where its speed is stationary (cusps and collapsed handles land on
  * interval boundaries, as do segment joins), and each piece is halved adaptively until, on every
  * interval, (1) 4-point Gauss–Legendre over the whole and over two halves agree to
- * `accuracy`/2 relative, and (2) a quintic Hermite inverse t(s), built from the speed and the
- * tangential acceleration at the interval's ends, maps the interval's middle distance to within
- * `accuracy`/4 × (segment length) of it. `pointAt` then costs a bucket lookup, a degree-5 Horner
- * step and one evaluation, with no root finding. Intervals next to a zero speed (where the inverse
- * has an infinite slope) are marked, and `tAt` there runs Newton's method on s(t) kept inside the
- * interval's bracket, with a bisection fallback.
+ * `accuracy`/2 relative, and (2) a septic Hermite inverse t(s), built from the speed and its
+ * first two t-derivatives at the interval's ends (see `septic`), maps the interval's middle
+ * distance to within `accuracy`/2 × (segment length) of it (its error peaks there). `pointAt`
+ * then costs a bucket lookup, a degree-7 Horner step and one evaluation, with no root finding.
+ * Intervals next to a zero speed (where the inverse has an infinite slope) are marked, and there
+ * `tAt` runs Newton's method on s(t) kept inside the interval, with a bisection fallback.
  *
- * Accuracy: along-path error |s(tAt(s)) − s| ≤ `accuracy` × length, relative (default 1e-8).
- * Cost: a few hundred ns to 2 µs per cubic segment to build.
+ * Accuracy: along-path error |s(tAt(s)) − s| ≤ `accuracy` × length, relative (default 1e-8;
+ * measured 2–4e-9 × length on the test cubics and a 50-point road).
+ * Cost: 12–27 intervals per cubic segment at the default (a few µs to build, see bench/bezier.md);
+ * `accuracy: 1e-6` builds fewer for tables rebuilt every frame.
  * Throws TypeError/RangeError for a bad curve, path or accuracy.
  */
 export function arcLength<P extends Point>(
@@ -332,18 +334,7 @@ export function arcLength<P extends Point>(
   }
   segS[f.count] = total;
   segFirst[f.count] = b.starts.length;
-  return makeTable<P>(f, b, total, segS, segFirst, accuracy);
-}
-
-function makeTable<P extends Point>(
-  f: Flat,
-  b: Builder,
-  L: number,
-  segS: number[],
-  segFirst: number[],
-  accuracy: number,
-): ArcLength<P> {
-  return new ArcTable<P>(f, b, L, segS, segFirst, accuracy);
+  return new ArcTable<P>(f, b, total, segS, segFirst, accuracy);
 }
 
 const p3 = zeros(3);

@@ -113,6 +113,9 @@ describe('arcLength contracts', () => {
       within(Math.hypot(p.x - q.x, p.y - q.y), 0, 1e-9 * L, `wrap +2L at ${s}`);
       within(Math.hypot(p.x - r.x, p.y - r.y), 0, 1e-9 * L, `wrap −L at ${s}`);
     }
+    // u = 1 wraps to the start (pitfall 10): the end point is the start point.
+    expect(table.pointAt(L)).toEqual(a);
+    expect(table.pointAt(0)).toEqual(a);
     // Segment joins are table boundaries: sAt at a knot is that segment's start.
     within(table.tAt(table.sAt(1)), 1, 1e-12, 'knot 1');
     within(table.tAt(table.sAt(2)), 2, 1e-12, 'knot 2');

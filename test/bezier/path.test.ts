@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import { arcLength } from '../../src/bezier/arc-length';
 import { continuity } from '../../src/bezier/continuity';
 import { moveKnot, path, setHandle, setMode } from '../../src/bezier/path';
 import type { Cubic, Point2 } from '../../src/bezier/types';
@@ -60,6 +61,17 @@ describe('path', () => {
     const q = setMode(path(segs), 1, 'mirrored');
     expect(continuity(q)[0].c1).toBe(true);
     expect(path(segs).segments[0][2]).toEqual(P(70, 30));
+  });
+
+  it('edits never mutate: a table built before an edit stays valid (pitfall 7: stale caches)', () => {
+    const before = path(segs);
+    const table = arcLength(before);
+    const L = table.length;
+    const after = moveKnot(before, 2, P(400, 50));
+    expect(before.segments[1][3]).toEqual(c);
+    expect(arcLength(before).length).toBe(L);
+    expect(table.pointAt(L)).toEqual(c);
+    expect(arcLength(after).length).toBeGreaterThan(L + 150);
   });
 
   it('closed paths join the last segment to the first', () => {
