@@ -122,7 +122,10 @@ function computeOffsets(offsets: readonly (number | null | undefined)[]): number
 }
 
 /** Splits any keyframe form into per-property keyframe lists. */
-function perProperty(keyframes: Keyframes): Map<string, RawKeyframe[]> {
+function perProperty(
+  keyframes: Keyframes,
+  target: Readonly<Record<string, unknown>>,
+): Map<string, RawKeyframe[]> {
   const map = new Map<string, RawKeyframe[]>();
   const push = (property: string, frame: RawKeyframe) => {
     const list = map.get(property);
@@ -164,7 +167,7 @@ function perProperty(keyframes: Keyframes): Map<string, RawKeyframe[]> {
       if (key !== 'from' && key !== 'to')
         typeError(FN, `keyframes.${key}`, 'absent next to from/to', record[key]);
     }
-    return perProperty(list);
+    return perProperty(list, target);
   }
   const offsetList = record.offset;
   const easingList = record.easing;
@@ -172,10 +175,13 @@ function perProperty(keyframes: Keyframes): Map<string, RawKeyframe[]> {
     if (property === 'offset' || property === 'easing' || property === 'composite') continue;
     const raw = record[property];
     // A list of keyframe values: numbers, or arrays for an array property (`[[0, 0], [1, 2]]`);
-    // anything else is a single "to" value.
+    // an array of numbers for a property that holds an array is one "to" value, and so is
+    // anything else that is not a list.
+    const current = target[property];
+    const vectorTarget = Array.isArray(current) || ArrayBuffer.isView(current);
     const values: readonly unknown[] =
       Array.isArray(raw) &&
-      (raw.length === 0 || typeof raw[0] === 'number' || Array.isArray(raw[0]))
+      (raw.length === 0 || (typeof raw[0] === 'number' && !vectorTarget) || Array.isArray(raw[0]))
         ? raw
         : [raw];
     const n = values.length;
@@ -441,7 +447,7 @@ export class KeyframeEffect implements Effect {
     }
     this.channels = [];
     if (this.simpleForm(keyframes)) return;
-    for (const [key, frames] of perProperty(keyframes)) {
+    for (const [key, frames] of perProperty(keyframes, this.record)) {
       const vector = frames.find((f) => f.value !== undefined && isVector(f.value));
       const dim = vector ? (vector.value as readonly number[]).length : 0;
       for (const f of frames) {

@@ -70,6 +70,13 @@ describe('keyframe forms', () => {
     expect(position).toEqual([50, 60, 70]);
   });
 
+  it('a flat array of numbers for an array-valued property is one "to" value', () => {
+    const target = { position: [0, 0, 0] };
+    const at = sampler(target, { position: [10, 20, 30] });
+    at(0.5);
+    expect(target.position).toEqual([5, 10, 15]);
+  });
+
   it('an array target animates its indices, and an overshooting easing extrapolates', () => {
     const s = new Scheduler();
     const values = [0, 0];
