@@ -120,6 +120,7 @@ const prelude = (count: boolean): string => `
     window.__reads = 0;
     const frame = (ts) => {
       window.__fake = ts;
+      if (window.__mo) window.__mo.takeRecords();
       window.__writes = 0;
       const t0 = window.__realNow();
       if (start && k === 0) {
@@ -135,15 +136,16 @@ const prelude = (count: boolean): string => `
     requestAnimationFrame(frame);
   });
   if (${count}) {
-    const wrote = () => { window.__writes++; };
-    const read = () => { window.__reads++; if (window.__writes > 0) window.__forced++; };
-    const proto = CSSStyleDeclaration.prototype;
-    const set = proto.setProperty;
-    proto.setProperty = function (...a) { wrote(); return set.apply(this, a); };
-    for (const name of ['transform', 'opacity', 'backgroundColor', 'translate', 'cssText']) {
-      const d = Object.getOwnPropertyDescriptor(proto, name);
-      if (d && d.set) Object.defineProperty(proto, name, { ...d, set(v) { wrote(); d.set.call(this, v); } });
-    }
+    // Inline-style writes are seen through a MutationObserver (Chromium's CSS properties are
+    // data properties, so setters cannot be wrapped); its records are taken synchronously at
+    // each read, so a read that follows a write in the same frame is counted as forced.
+    window.__mo = new MutationObserver(() => {});
+    window.__mo.observe(document.body, { attributes: true, attributeFilter: ['style'], subtree: true });
+    const read = () => {
+      window.__reads++;
+      window.__writes += window.__mo.takeRecords().length;
+      if (window.__writes > 0) window.__forced++;
+    };
     const gcs = window.getComputedStyle;
     window.getComputedStyle = function (...a) { read(); return gcs.apply(this, a); };
     const rect = Element.prototype.getBoundingClientRect;
@@ -233,8 +235,13 @@ async function runOne(name: string, code: string, count: boolean): Promise<Run> 
     if (count) {
       // The counter itself must work: one write then one layout read is one forced read.
       const probe = await page.evaluate(() => {
-        const w = window as unknown as { __writes: number; __forced: number };
+        const w = window as unknown as {
+          __writes: number;
+          __forced: number;
+          __mo: MutationObserver;
+        };
         const el = document.querySelector('.p') as HTMLElement;
+        w.__mo.takeRecords();
         w.__writes = 0;
         w.__forced = 0;
         el.style.opacity = '0.5';
