@@ -4,6 +4,7 @@
  * frame. Nothing here reads `Date.now()` or `performance.now()`, and nothing touches a DOM
  * global until a `rafClock` actually starts.
  */
+import { assertFinite, typeError } from '../internal/assert';
 
 /** A source of frame times (ms). */
 export interface Clock {
@@ -52,9 +53,7 @@ function frameHost(): FrameHost {
 export function rafClock(options: RafClockOptions = {}): Clock {
   const source = options.source ?? 'raf';
   if (source !== 'raf' && source !== 'document-timeline') {
-    throw new TypeError(
-      `rafClock: options.source must be "raf" or "document-timeline", got ${JSON.stringify(source)}`,
-    );
+    typeError('rafClock', 'options.source', '"raf" or "document-timeline"', source);
   }
   let subscribers: ((time: number) => void)[] = [];
   let request = 0;
@@ -104,15 +103,11 @@ export interface ManualClock extends Clock {
  * synchronously with the new time. Throws a RangeError for a non-finite time.
  */
 export function manualClock(initialTime = 0): ManualClock {
-  if (!Number.isFinite(initialTime)) {
-    throw new RangeError(`manualClock: initialTime must be a finite number, got ${initialTime}`);
-  }
+  assertFinite('manualClock', 'initialTime', initialTime);
   let time = initialTime;
   let subscribers: ((time: number) => void)[] = [];
   const set = (t: number): void => {
-    if (typeof t !== 'number' || !Number.isFinite(t)) {
-      throw new RangeError(`manualClock.set: time must be a finite number, got ${String(t)}`);
-    }
+    assertFinite('manualClock.set', 'time', t);
     time = t;
     const list = subscribers;
     for (let i = 0; i < list.length; i++) list[i]?.(t);
