@@ -293,7 +293,6 @@ function writerOf(scheduler: Scheduler): DomWriter {
 
 /** One animated property of one effect. */
 interface Track {
-  readonly key: string;
   /** Kebab-case CSS name, or the channel. */
   readonly name: string;
   readonly channel: TransformChannel | undefined;
@@ -381,7 +380,6 @@ export class DomEffect implements Effect {
         }
       }
       this.tracks.push({
-        key,
         name: channel ?? kebab(key),
         channel,
         index: channel ? channelIndex(channel) : -1,

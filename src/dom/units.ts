@@ -110,11 +110,3 @@ export function dimensionInterpolator(
     return `calc(${formatDimension(va, ua)} + ${formatDimension(vb, ub)})`;
   };
 }
-
-/** Degrees per unit of each angle unit. */
-export const DEGREES_PER: Readonly<Record<AngleUnit, number>> = {
-  deg: 1,
-  rad: 180 / Math.PI,
-  grad: 0.9,
-  turn: 360,
-};
