@@ -261,3 +261,13 @@ describe('animate (DOM) outside a tick', () => {
     expect(log).toEqual(['write a opacity', 'write a transform']);
   });
 });
+
+describe('casteljau/dom in Node (SSR)', () => {
+  it('imports and runs its pure parts with no DOM global', async () => {
+    expect(typeof (globalThis as { document?: unknown }).document).toBe('undefined');
+    expect(typeof (globalThis as { window?: unknown }).window).toBe('undefined');
+    const dom = await import('../../src/dom/index');
+    expect(dom.composeTransform({ x: 1 })).toBe('translate(1px, 0px)');
+    expect(dom.formatColor(dom.parseColor('#0f08'))).toBe('rgba(0, 255, 0, 0.533)');
+  });
+});
