@@ -558,7 +558,7 @@ export class Scheduler {
   onError: ((error: unknown, tween: Tween | undefined) => void) | undefined;
   /** Called after each step's writes and callbacks (each fixed step, or each tick). */
   onStep: ((time: number, step: number) => void) | undefined;
-  /** Timing defaults merged under every `animate` / `play` timing. */
+  /** Timing defaults merged under every `animate` timing (and `normalize`). */
   readonly defaults: EffectTiming | undefined;
 
   private readonly _clock: Clock | undefined;
