@@ -12,7 +12,8 @@
  *  4. Building the table: arcLength(curve) per cubic segment vs three.js updateArcLengths().
  *  5. Nearest point: bezierNearest vs bezier-js project().
  * Inputs are pre-generated (seeded), each contender is checked for correct values first, there is
- * a warm-up, then 7 rounds; the median is reported. The machine is shared: only ratios within one
+ * a warm-up, then 9 rounds with the contenders of each question interleaved (A B A B …) so that
+ * load changes hit all of them alike; the median is reported. The machine is shared: only ratios within one
  * run mean anything.
  */
 import { createRequire } from 'node:module';
@@ -48,31 +49,48 @@ const random = (): number => {
 
 const gc = (globalThis as { gc?: () => void }).gc;
 
-/** Median ns per call of `body(n)` (which must run n calls and return a checksum). */
-function measure(body: (n: number) => number, n: number): number {
-  let sink = 0;
-  for (let w = 0; w < 3; w++) sink += body(n);
-  const times: number[] = [];
-  for (let r = 0; r < 7; r++) {
-    gc?.();
-    const t0 = performance.now();
-    sink += body(n);
-    times.push(((performance.now() - t0) * 1e6) / n);
-  }
-  if (Number.isNaN(sink)) throw new Error('bench: NaN checksum');
-  times.sort((a, b) => a - b);
-  return times[3];
+/** A contender: `body(n)` runs n calls and returns a checksum. */
+interface Job {
+  body: (n: number) => number;
+  n: number;
 }
+/** Deferred: the contenders of one question are timed interleaved (A B A B …) at the end. */
+const measure = (body: (n: number) => number, n: number): Job => ({ body, n });
 
 interface Row {
   group: string;
   name: string;
+  job: Job;
   ns: number;
   note: string;
 }
 const rows: Row[] = [];
-const add = (group: string, name: string, ns: number, note = '') =>
-  rows.push({ group, name, ns, note });
+const add = (group: string, name: string, job: Job, note = '') =>
+  rows.push({ group, name, job, ns: 0, note });
+
+/** Times each question's contenders in 9 interleaved rounds after a warm-up; keeps medians. */
+function runAll() {
+  const groups = [...new Set(rows.map((r) => r.group))];
+  let sink = 0;
+  for (const g of groups) {
+    const members = rows.filter((r) => r.group === g);
+    for (const m of members) for (let w = 0; w < 3; w++) sink += m.job.body(m.job.n);
+    const times = members.map((): number[] => []);
+    for (let round = 0; round < 9; round++) {
+      members.forEach((m, i) => {
+        gc?.();
+        const t0 = performance.now();
+        sink += m.job.body(m.job.n);
+        times[i].push(((performance.now() - t0) * 1e6) / m.job.n);
+      });
+    }
+    members.forEach((m, i) => {
+      m.ns = times[i].sort((a, b) => a - b)[4];
+    });
+  }
+  if (Number.isNaN(sink)) throw new Error('bench: NaN checksum');
+}
+
 const check = (ok: boolean, what: string) => {
   if (!ok) throw new Error(`bench: ${what}`);
 };
@@ -380,6 +398,7 @@ for (const [label, P] of [
 }
 
 // ------------------------------------------------------------------ table
+runAll();
 console.log(`node ${process.version}`);
 console.log('| question | contender | ns/call | ratio to the first row | note |');
 console.log('|---|---|---|---|---|');

@@ -501,7 +501,23 @@ class ArcTable<P extends Point> implements ArcLength<P> {
     this.#locate(this.#wrap(s, 'arcLength(…).pointAt'));
     const f = this.#f;
     const si = this.#locSeg;
-    evalFlat(f.ctrl, f.off[si], f.deg[si], this.#locT, p3);
+    const t = this.#locT;
+    if (f.deg[si] === 3 && out !== undefined) {
+      // The common case inline: a cubic segment written into `out`.
+      const c = f.ctrl;
+      const o = f.off[si];
+      const u = 1 - t;
+      const a = u * u * u;
+      const b = 3 * u * u * t;
+      const d = 3 * u * t * t;
+      const e = t * t * t;
+      const w = out as unknown as { x: number; y: number; z?: number };
+      w.x = a * c[o] + b * c[o + 3] + d * c[o + 6] + e * c[o + 9];
+      w.y = a * c[o + 1] + b * c[o + 4] + d * c[o + 7] + e * c[o + 10];
+      if (this.dimension === 3) w.z = a * c[o + 2] + b * c[o + 5] + d * c[o + 8] + e * c[o + 11];
+      return out as unknown as P;
+    }
+    evalFlat(f.ctrl, f.off[si], f.deg[si], t, p3);
     return this.#output(out, p3[0], p3[1], p3[2]);
   }
 
