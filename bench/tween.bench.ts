@@ -195,7 +195,9 @@ function floor(): Contender {
     frame(t) {
       for (let i = 0; i < objs.length; i++) {
         let p = (t - (start[i] as number)) * (inverse[i] as number);
-        p = p < 0 ? 0 : p > 1 ? 1 : p;
+        // biome-ignore lint/complexity/useMathMinMax: the floor is the barest loop
+        // biome-ignore lint/complexity/useMathMinMax: the floor is the barest loop
+      p = p < 0 ? 0 : p > 1 ? 1 : p;
         const e = ease(p);
         (objs[i] as { x: number }).x = (from[i] as number) * (1 - e) + (to[i] as number) * e;
       }
@@ -284,6 +286,7 @@ function batchVsFloor(n: number): { batch: number; floor: number; error: number 
   const floorFrame = (t: number) => {
     for (let i = 0; i < n; i++) {
       let p = (t - (start[i] as number)) * (inverse[i] as number);
+      // biome-ignore lint/complexity/useMathMinMax: the floor is the barest loop
       p = p < 0 ? 0 : p > 1 ? 1 : p;
       const e = ease(p);
       values[i] = (from[i] as number) * (1 - e) + (to[i] as number) * e;
