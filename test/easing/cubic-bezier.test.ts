@@ -145,6 +145,36 @@ describe('cubicBezier: accuracy against the correctly rounded reference', () => 
     expect(s.max, report('near ends', s)).toBeLessThanOrEqual(1e-12);
   });
 
+  it('tiny x (1e-280 … 1e-20): relative error ≤ 1e-14, down where y is itself tiny', () => {
+    const rnd = prng(6);
+    const curves: Curve[] = [
+      [0, 0.55, 0.45, 1],
+      [0, 1, 0, 1],
+      [0, 0, 0, 1],
+      [0, 0, 1 / 3, 1],
+      [0, 4, 1, -3],
+      [1e-300, 2, 0.5, 0],
+    ];
+    for (let i = 0; i < 200; i++) curves.push([rnd(), -2 + 5 * rnd(), rnd(), -2 + 5 * rnd()]);
+    for (let i = 0; i < 100; i++) curves.push([0, -2 + 5 * rnd(), rnd(), -2 + 5 * rnd()]);
+    const s = newStats();
+    for (const c of curves) {
+      const f = cubicBezier(...c);
+      const ref = referenceCubicBezier(...c);
+      for (let k = 0; k < 20; k++) {
+        const x = 10 ** -(20 + 260 * rnd());
+        const want = ref(x);
+        const e = Math.abs(f(x) - want) / Math.abs(want);
+        record(s, e, () => show(c, x));
+        expect(
+          e,
+          `${show(c, x)}: got ${f(x)}, expected ${want}, relative tolerance 1e-14`,
+        ).toBeLessThanOrEqual(1e-14);
+      }
+    }
+    report('tiny x (relative)', s);
+  });
+
   it('degenerate curves: max |error| ≤ 1e-11 (relative to max(1, |y1|, |y2|))', () => {
     const rnd = prng(3);
     const xs: number[] = [];

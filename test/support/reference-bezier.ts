@@ -4,11 +4,15 @@
  *
  * `referenceCubicBezier(x1, y1, x2, y2)(x)` returns y(t*) rounded to double, where t* solves
  * x(t*) = x exactly for the exact curve with control values x1, y1, x2, y2 (the doubles taken as
- * exact rationals). Method: a plain double bisection brackets t* to ~1e-17, then Newton steps in
+ * exact rationals). Method: a double bisection (geometric while the bracket spans orders of
+ * magnitude) brackets t* to the double resolution, then Newton steps in
  * double-double (about 106 bits) refine it, and the result is *certified*: the sign of
  * x(t) − x, evaluated in double-double from the exact power-basis coefficients, must change
  * across [t − δ, t + δ] with δ ≈ 1e-28·max(t, 1e-300); if it does not, a full double-double
  * bisection (120 steps) is used instead. y(t) is evaluated in double-double in Bernstein form.
+ *
+ * Relative accuracy holds for x down to ~1e-290; for subnormal x the double-double products
+ * underflow and only the absolute error (~1e-300) is guaranteed.
  *
  * `exactCubicBezier` is a slow exact-rational (BigInt) bisection used to validate this reference.
  */
@@ -95,10 +99,16 @@ export function referenceCubicBezier(
     if (x >= 1) return 1;
     // 1. Double bisection: brackets t* to the double resolution (the residual is noisy near
     //    a flat spot, which step 2 repairs).
-    let lo = 0;
+    //    Geometric midpoints while the bracket spans orders of magnitude, so that roots down to
+    //    the subnormals are reached in ~80 steps instead of ~1100.
+    //    (Only for tiny x: otherwise plain halving, which lands exactly on dyadic roots such as
+    //    t = 1/2 of cubic-bezier(1, 0, 0, 1) at x = 1/2, where a triple root would leave the
+    //    double-double residual's sign to noise within ~cbrt(1e-32) of it.)
+    const tiny = x < 1e-20;
+    let lo = tiny ? Number.MIN_VALUE : 0;
     let hi = 1;
-    for (let i = 0; i < 64; i++) {
-      const m = 0.5 * (lo + hi);
+    for (let i = 0; i < 200; i++) {
+      const m = tiny && hi > 4 * lo ? Math.sqrt(lo) * Math.sqrt(hi) : 0.5 * (lo + hi);
       if (m <= lo || m >= hi) break;
       if (((xa * m + xb) * m + xc) * m < x) lo = m;
       else hi = m;
@@ -121,10 +131,13 @@ export function referenceCubicBezier(
       sign(residual(sub(t, dd(delta)), x)) <= 0 &&
       sign(residual(add(t, dd(delta)), x)) >= 0;
     if (!ok) {
-      let l: DD = dd(0);
+      let l: DD = dd(tiny ? Number.MIN_VALUE : 0);
       let h: DD = dd(1);
-      for (let i = 0; i < 120; i++) {
-        const m = add(l, mul(sub(h, l), dd(0.5)));
+      for (let i = 0; i < 400; i++) {
+        const m =
+          tiny && h[0] > 4 * l[0]
+            ? dd(Math.sqrt(l[0]) * Math.sqrt(h[0]))
+            : add(l, mul(sub(h, l), dd(0.5)));
         if (sign(residual(m, x)) < 0) l = m;
         else h = m;
         if (sub(h, l)[0] < 1e-33 * Math.max(l[0], 1e-300)) break;
