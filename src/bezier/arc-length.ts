@@ -18,7 +18,7 @@ const MAX_DEPTH = 30;
 /** An end speed below this fraction of the interval's mean speed counts as zero (cusp). */
 const ZERO_SPEED = 1e-6;
 /** Initial intervals per unit of segment parameter, before adaptive halving. */
-const INITIAL = 2;
+const INITIAL = 4;
 
 /**
  * A constant-speed parameterization: distance s ∈ [0, length] ↔ curve parameter.
