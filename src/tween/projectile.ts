@@ -148,7 +148,9 @@ export function projectileArc<P extends Point>(
     const lift = c - dot(mid, up);
     const p1: V = [mid[0] + lift * up[0], mid[1] + lift * up[1], mid[2] + lift * up[2]];
     const curvature = 2 * c - h0 - h1; // −½ y″(t) along up
-    const apexT = curvature > 0 ? (c - h0) / curvature : 0;
+    // The apex parameter lies in [0, 1] exactly; when the apex is an end point, rounding of
+    // (c − h0) / curvature can land one ulp outside, so it is pinned to the domain.
+    const apexT = curvature > 0 ? Math.min(1, Math.max(0, (c - h0) / curvature)) : 0;
     let duration: number | undefined;
     let velocity: P | undefined;
     if (options.gravity !== undefined) {
