@@ -347,8 +347,9 @@ function exactEasing(
   // Every number the closures need lives in one unboxed double array: captured doubles would
   // each be a heap number, and allocating them was most of the construction cost.
   //   0 a, 1 b, 2 c, 3 y1, 4 y2: the curve; 5 ma, 6 mb, 7 mc, 8 my1, 9 my2: the mirrored curve;
-  //   10 split: mirror above this x. Where x'(1) = 3(1 − x2) ≥ 1.5 the plain residual stays
-  //      well conditioned up to the far end, so only the last 2^-20 is mirrored;
+  //   10 split: mirror above this x. Where x'(1) = 3(1 − x2) ≥ 0.6 the plain residual stays
+  //      well conditioned up to the far end (measured: 4e-15 over 10^6 random pairs), so only
+  //      the last 2^-20 is mirrored and the branch is always predicted;
   //   11, 12: the inflection window [k11 − k12, k11 + k12], empty when there is none;
   //   13 g0, 14 g1: the extension slopes.
   const k = [
@@ -362,7 +363,7 @@ function exactEasing(
     3 * (1 - x2),
     1 - y2,
     1 - y1,
-    x2 <= 0.5 ? 1 - TINY : 0.5,
+    x2 <= 0.8 ? 1 - TINY : 0.5,
     inf === undefined ? 2 : inf.x0,
     inf === undefined ? -1 : inf.window,
     g0,
@@ -468,11 +469,11 @@ export function unregisteredCubicBezier(
  * pieces of t(x), built on the first call) and one Householder step of order 3, accepted when
  * the step is ≤ 2^-14·t; otherwise a safeguarded Halley iteration that keeps a bracket and
  * stops on the step in t (never on a residual in x). The solve runs from the nearer end (the
- * mirrored curve near x = 1 where x2 > 1/2), starts from the dominant-term balance within 2^-20
+ * mirrored curve above x = 1/2 when x2 > 0.8), starts from the dominant-term balance within 2^-20
  * of an end, and uses a double-double residual around a flat interior inflection. y(t) is
  * evaluated in Bernstein form. Contract, measured against a correctly rounded reference
- * (test/easing/cubic-bezier.test.ts): max |error in y| ≤ 1e-14 for uniform x (measured 2.5e-15
- * over 10^6 pairs), ≤ 1e-12 within 2^-12 of the ends (1.8e-15), ≤ 1e-11 on degenerate curves
+ * (test/easing/cubic-bezier.test.ts): max |error in y| ≤ 1e-14 for uniform x (measured 2.8e-15
+ * over 10^6 pairs), ≤ 1e-12 within 2^-12 of the ends (3.0e-15), ≤ 1e-11 on degenerate curves
  * (4.7e-16). Exactly 0 at x = 0 and 1 at x = 1; non-decreasing wherever the curve is (to
  * within an ulp at ulp spacing); NaN in gives NaN out; always finite for finite x.
  *
