@@ -1,8 +1,8 @@
 /**
  * What casteljau knows about the easings it built: their CSS description (for serializeEasing)
- * and their exact derivative (for velocity). Kept in module-level WeakMaps keyed by the
- * function, so an easing stays a plain function, nothing is stored on user data, and an easing
- * that is dropped is collected with its entry.
+ * and their exact derivative (for velocity). An easing stays a plain function; the factories
+ * store both under private symbols on the closures they create, and derivatives attached to
+ * other functions live in a WeakMap, so nothing is ever written onto user data.
  */
 import type { EasingFunction, EasingKeyword, StepPosition } from './types';
 
@@ -25,19 +25,34 @@ export type EasingDescription =
   | { readonly type: 'steps'; readonly count: number; readonly position: StepPosition }
   | { readonly type: 'linear-function'; readonly points: readonly LinearPoint[] };
 
-// biome-ignore lint/complexity/noBannedTypes: keys are any easing-like function
-const descriptions = new WeakMap<Function, EasingDescription>();
-// biome-ignore lint/complexity/noBannedTypes: keys are any easing-like function
-const derivatives = new WeakMap<Function, EasingFunction>();
+/** Where an easing built here keeps what it is: set once by its own factory, on its own closure. */
+const DESCRIPTION = Symbol('casteljau.description');
+const DERIVATIVE = Symbol('casteljau.derivative');
 
-/** Records the description and, when known, the exact derivative of an easing; returns it. */
+interface Registered {
+  [DESCRIPTION]?: EasingDescription;
+  [DERIVATIVE]?: EasingFunction;
+}
+
+// Derivatives attached to functions casteljau did not build (`withDerivative` on a user's
+// function): kept beside the function, never written onto it.
+// biome-ignore lint/complexity/noBannedTypes: keys are any easing-like function
+const foreignDerivatives = new WeakMap<Function, EasingFunction>();
+
+/**
+ * Records the description and, when known, the exact derivative of an easing this module just
+ * built; returns it. Only for the factories' own closures: the entry is a symbol-keyed property
+ * of the closure (one property store; a WeakMap entry costs ~1 µs of GC work per easing, and a
+ * tween runtime builds easings often). Never call it on a user's function.
+ */
 export function registerEasing<F extends EasingFunction>(
   easing: F,
   description: EasingDescription | undefined,
   derivative?: EasingFunction,
 ): F {
-  if (description) descriptions.set(easing, description);
-  if (derivative) derivatives.set(easing, derivative);
+  const entry = easing as F & Registered;
+  if (description) entry[DESCRIPTION] = description;
+  if (derivative) entry[DERIVATIVE] = derivative;
   return easing;
 }
 
@@ -46,20 +61,20 @@ export function registerEasing<F extends EasingFunction>(
  * `piecewiseLinear`, the keywords, `parseEasing`), or `undefined` for any other function.
  */
 export function describeEasing(easing: EasingFunction): EasingDescription | undefined {
-  return descriptions.get(easing);
+  return (easing as EasingFunction & Registered)[DESCRIPTION];
 }
 
 /**
  * Attaches an exact derivative dy/dx to an easing, so `easingDerivative` (and the tween
  * runtime's velocity-preserving retarget) use it instead of a finite difference. Returns the
- * same easing.
+ * same easing, unmodified (the derivative is kept in a WeakMap beside it).
  */
 export function withDerivative<F extends EasingFunction>(easing: F, derivative: EasingFunction): F {
-  derivatives.set(easing, derivative);
+  foreignDerivatives.set(easing, derivative);
   return easing;
 }
 
 /** The registered exact derivative of an easing, if any. */
 export function registeredDerivative(easing: EasingFunction): EasingFunction | undefined {
-  return derivatives.get(easing);
+  return foreignDerivatives.get(easing) ?? (easing as EasingFunction & Registered)[DERIVATIVE];
 }
