@@ -6,6 +6,7 @@
  */
 import { realpathSync } from 'node:fs';
 import { pathToFileURL } from 'node:url';
+import { fitCommand, linearCommand, listCommand } from '../presets/cli';
 import { parseEasing } from './easing/parse';
 import { serializeEasing } from './easing/serialize';
 import type { BeforeFlagEasingFunction } from './easing/types';
@@ -184,8 +185,52 @@ const css: CliCommand = {
   },
 };
 
+/** A presets command: its handler returns the text or throws an Error whose message is the one line to show. */
+function presetCommand(
+  summary: string,
+  usage: string,
+  handler: (args: readonly string[]) => string,
+): CliCommand {
+  return {
+    summary,
+    usage,
+    run(args, io) {
+      let text: string;
+      try {
+        text = handler(args);
+      } catch (error) {
+        io.err(error instanceof Error ? error.message : String(error));
+        return 2;
+      }
+      for (const line of text.split('\n')) io.out(line);
+      return 0;
+    },
+  };
+}
+
+const linearExport = presetCommand(
+  'print the shortest CSS linear() within --accuracy of a preset or easing',
+  'casteljau linear <preset or easing> [--accuracy 0.001]',
+  linearCommand,
+);
+const fit = presetCommand(
+  'print the best cubic-bezier() for a preset or easing, with its max error',
+  'casteljau fit <preset or easing> [--accuracy 0.01]',
+  fitCommand,
+);
+const list = presetCommand('list the presets with their formulas', 'casteljau list', () =>
+  listCommand(),
+);
+
 /** The command table: add commands here. */
-export const commands: Record<string, CliCommand> = { sample, plot, css };
+export const commands: Record<string, CliCommand> = {
+  sample,
+  plot,
+  css,
+  linear: linearExport,
+  fit,
+  list,
+};
 
 function help(io: CliIO): void {
   io.out('casteljau: exact CSS easing in the terminal');

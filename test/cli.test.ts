@@ -3,6 +3,7 @@ import { promisify } from 'node:util';
 import { describe, expect, it } from 'vitest';
 import { commands, main } from '../src/cli';
 import { cubicBezier } from '../src/easing/cubic-bezier';
+import { parseEasing } from '../src/easing/parse';
 
 function run(...argv: string[]) {
   const out: string[] = [];
@@ -13,7 +14,45 @@ function run(...argv: string[]) {
 
 describe('casteljau CLI', () => {
   it('has the commands in its table', () => {
-    expect(Object.keys(commands)).toEqual(['sample', 'plot', 'css']);
+    expect(Object.keys(commands)).toEqual(['sample', 'plot', 'css', 'linear', 'fit', 'list']);
+  });
+
+  it('linear prints a linear() within --accuracy of a preset, which parses back', () => {
+    const r = run('linear', 'quadIn', '--accuracy', '0.01');
+    expect(r.status).toBe(0);
+    expect(r.err).toEqual([]);
+    expect(r.out).toHaveLength(1);
+    const text = r.out[0] as string;
+    expect(text.startsWith('linear(0')).toBe(true);
+    const polyline = parseEasing(text);
+    for (let i = 0; i <= 1000; i++) {
+      const x = i / 1000;
+      const error = Math.abs(polyline(x) - x * x);
+      expect(error, `x=${x}: |error| ${error} > 0.01`).toBeLessThanOrEqual(0.01);
+    }
+  });
+
+  it('fit prints the cubic-bezier() of a preset with its error, or exits 2 when none is close', () => {
+    const r = run('fit', 'quadOut');
+    expect(r.status).toBe(0);
+    // quadOut is the quadratic Bézier (0,0) (0.5,1) (1,1), i.e. cubic-bezier(1/3, 2/3, 2/3, 1).
+    expect(r.out[0]).toMatch(/^cubic-bezier\(0\.333, 0\.667, 0\.667, 1\) \/\* max error /);
+    const bad = run('fit', 'elasticOut');
+    expect(bad.status).toBe(2);
+    expect(bad.err).toHaveLength(1);
+    expect(bad.err[0]).toContain('no cubic-bezier() within 0.01 of elasticOut');
+  });
+
+  it('list names every preset with its formula; an unknown preset is one stderr line, status 2', () => {
+    const r = run('list');
+    expect(r.status).toBe(0);
+    expect(r.out.some((line) => /^quadIn +formula +x²$/.test(line))).toBe(true);
+    expect(r.out.some((line) => line.startsWith('bounceOut '))).toBe(true);
+    const bad = run('linear', 'nope');
+    expect(bad.status).toBe(2);
+    expect(bad.err).toEqual([
+      'casteljau linear: "nope" is neither a preset (see `casteljau list`) nor a CSS easing (parseEasing: unknown easing "nope" at position 0 in "nope")',
+    ]);
   });
 
   it('sample prints an x/y table', () => {
