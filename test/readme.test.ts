@@ -1,4 +1,5 @@
 import { spawnSync } from 'node:child_process';
+import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 
 describe('README.md and bench/README.md', () => {
@@ -11,8 +12,7 @@ describe('README.md and bench/README.md', () => {
   });
 
   it('open with the two commands: the main job and the whole test suite', () => {
-    const run = spawnSync('git', ['show', ':README.md'], { encoding: 'utf8' });
-    const readme = run.status === 0 && run.stdout !== '' ? run.stdout : '';
+    const readme = readFileSync('README.md', 'utf8');
     const firstBlock = /```sh\n([\s\S]*?)```/.exec(readme)?.[1] ?? '';
     const commands = firstBlock
       .split('\n')
