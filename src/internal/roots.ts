@@ -56,6 +56,9 @@ export function bernsteinValue(c: ArrayLike<number>, u: number): number {
  * about 1e-15 in u. Multiple roots (where isolation cannot separate them) are reported once, as
  * the midpoint of a bracket narrower than 1e-12 on which the polynomial is tiny. An identically
  * zero polynomial has no isolated roots: the result is empty (callers handle that case).
+ * Noise floor: where every subdivided coefficient is ≤ 8ε(n + 1)·max|cᵢ| (rounding level of the
+ * coefficients, which come from geometry with that much noise) the piece counts as zero and one
+ * midpoint is reported, so a root is located to about that floor / |f′(root)|, no better.
  */
 export function bernsteinRoots(c: ArrayLike<number>): number[] {
   let scale = 0;

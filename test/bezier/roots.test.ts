@@ -54,7 +54,17 @@ describe('bernsteinRoots', () => {
         (inside, outside) => {
           const sorted = [...inside].sort((a, b) => a - b);
           fc.pre(sorted.every((r, i) => i === 0 || r - sorted[i - 1] > 1e-3));
-          const found = bernsteinRoots(fromRoots([...inside, ...outside]));
+          const all = [...inside, ...outside];
+          const coefficients = fromRoots(all);
+          // The solver treats values below its documented noise floor 8ε(n + 1)·max|cᵢ| as 0, so
+          // a root is only determined to ±floor / |f′(r)|. Keep the cases where that is ≤ 1e-10
+          // (e.g. five roots 1e-3 apart next to 0 have |f| ≈ 1e-15·max|cᵢ| and are not).
+          const floor =
+            8 * Number.EPSILON * coefficients.length * Math.max(...coefficients.map(Math.abs));
+          const slope = (r: number) =>
+            Math.abs(all.reduce((p, q) => (q === r ? p : p * (r - q)), 1));
+          fc.pre(sorted.every((r) => floor / slope(r) <= 1e-10));
+          const found = bernsteinRoots(coefficients);
           expect(found.length).toBe(sorted.length);
           found.forEach((r, i) => {
             expect(Math.abs(r - sorted[i]), `root ${r} vs ${sorted[i]}`).toBeLessThanOrEqual(1e-9);
