@@ -199,8 +199,12 @@ for (const contender of contenders) {
       errMany = Math.max(errMany, e);
     }
   }
-  if (!(errHot < 0.1) && contender.name !== 'floor: y(t) at t = x') {
+  if (!(errHot < 0.1) && contender.make !== floorFactory) {
     throw new Error(`${contender.name}: wrong values (max error ${errHot} on the hot curve)`);
+  }
+  // The solvers that claim double precision must show it here, or the timing is not comparable.
+  if (contender.exact && !(errHot <= 1e-13 && errMany <= 1e-13)) {
+    throw new Error(`${contender.name}: max errors ${errHot} / ${errMany} exceed 1e-13`);
   }
 
   const hot = hotLoop();
