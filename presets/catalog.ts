@@ -3,11 +3,65 @@
  * playground's gallery. Aliases (`circleIn` …) are not listed twice.
  */
 import type { EasingFunction } from '../src/easing/index';
-import * as back from './back';
-import * as bounce from './bounce';
-import * as cssStandins from './css-standins';
-import * as elastic from './elastic';
-import * as penner from './penner';
+import { backIn, backInOut, backOut, backOutIn } from './back';
+import { bounceIn, bounceInOut, bounceOut, bounceOutIn } from './bounce';
+import {
+  easeInBack,
+  easeInCirc,
+  easeInCubic,
+  easeInExpo,
+  easeInOutBack,
+  easeInOutCirc,
+  easeInOutCubic,
+  easeInOutExpo,
+  easeInOutQuad,
+  easeInOutQuart,
+  easeInOutQuint,
+  easeInOutSine,
+  easeInQuad,
+  easeInQuart,
+  easeInQuint,
+  easeInSine,
+  easeOutBack,
+  easeOutCirc,
+  easeOutCubic,
+  easeOutExpo,
+  easeOutQuad,
+  easeOutQuart,
+  easeOutQuint,
+  easeOutSine,
+} from './css-standins';
+import { elasticIn, elasticInOut, elasticOut, elasticOutIn } from './elastic';
+import {
+  circIn,
+  circInOut,
+  circOut,
+  circOutIn,
+  cubicIn,
+  cubicInOut,
+  cubicOut,
+  cubicOutIn,
+  expoIn,
+  expoInOut,
+  expoOut,
+  expoOutIn,
+  quadIn,
+  quadInOut,
+  quadOut,
+  quadOutIn,
+  quartIn,
+  quartInOut,
+  quartOut,
+  quartOutIn,
+  quintIn,
+  quintInOut,
+  quintOut,
+  quintOutIn,
+  sineIn,
+  sineInOut,
+  sineOut,
+  sineOutIn,
+} from './penner';
 import { spring } from './spring';
 
 /** One catalog entry. */
@@ -46,7 +100,7 @@ const variants: readonly [string, string][] = [
   ['OutIn', '(1 − f(1 − 2x))/2, then (1 + f(2x − 1))/2'],
 ];
 /** [stand-in, its control values, the preset it imitates, measured max error (re-measured by test/presets/css-standins.test.ts)]. */
-const standinErrors: readonly [keyof typeof cssStandins, string, string, number][] = [
+const standinErrors: readonly [keyof typeof standins, string, string, number][] = [
   ['easeInSine', '0.12, 0, 0.39, 0', 'sineIn', 0.007556],
   ['easeOutSine', '0.61, 1, 0.88, 1', 'sineOut', 0.007556],
   ['easeInOutSine', '0.37, 0, 0.63, 1', 'sineInOut', 0.001972],
@@ -73,9 +127,77 @@ const standinErrors: readonly [keyof typeof cssStandins, string, string, number]
   ['easeInOutBack', '0.68, -0.6, 0.32, 1.6', 'backInOut', 0.05532],
 ];
 
-/** Every export of the formula modules by name (factories too; only preset names are looked up). */
-const all: Readonly<Record<string, unknown>> = { ...penner, ...back, ...elastic, ...bounce };
-const standins: Readonly<Record<string, EasingFunction>> = { ...cssStandins };
+// Named imports and object literals, not namespace imports: a bundler can then drop the whole
+// catalog (and every preset it names) from a bundle that does not use it, even from dist/.
+/** The formula presets by name. */
+const all: Readonly<Record<string, EasingFunction>> = {
+  circIn,
+  circInOut,
+  circOut,
+  circOutIn,
+  cubicIn,
+  cubicInOut,
+  cubicOut,
+  cubicOutIn,
+  expoIn,
+  expoInOut,
+  expoOut,
+  expoOutIn,
+  quadIn,
+  quadInOut,
+  quadOut,
+  quadOutIn,
+  quartIn,
+  quartInOut,
+  quartOut,
+  quartOutIn,
+  quintIn,
+  quintInOut,
+  quintOut,
+  quintOutIn,
+  sineIn,
+  sineInOut,
+  sineOut,
+  sineOutIn,
+  backIn,
+  backInOut,
+  backOut,
+  backOutIn,
+  elasticIn,
+  elasticInOut,
+  elasticOut,
+  elasticOutIn,
+  bounceIn,
+  bounceInOut,
+  bounceOut,
+  bounceOutIn,
+};
+const standins = {
+  easeInBack,
+  easeInCirc,
+  easeInCubic,
+  easeInExpo,
+  easeInOutBack,
+  easeInOutCirc,
+  easeInOutCubic,
+  easeInOutExpo,
+  easeInOutQuad,
+  easeInOutQuart,
+  easeInOutQuint,
+  easeInOutSine,
+  easeInQuad,
+  easeInQuart,
+  easeInQuint,
+  easeInSine,
+  easeOutBack,
+  easeOutCirc,
+  easeOutCubic,
+  easeOutExpo,
+  easeOutQuad,
+  easeOutQuart,
+  easeOutQuint,
+  easeOutSine,
+};
 
 function build(): PresetEntry[] {
   const entries: PresetEntry[] = [];
@@ -83,14 +205,14 @@ function build(): PresetEntry[] {
     for (const [variant, shape] of variants) {
       const name = family + variant;
       const easing = all[name];
-      if (typeof easing !== 'function') continue;
+      if (easing === undefined) continue;
       const formula =
         name === 'bounceOut'
           ? '7.5625(x − c)² + h on four arcs (c = 0, 6/11, 9/11, 21/22; h = 0, ¾, 15/16, 63/64)'
           : variant === 'In'
             ? f
             : `${shape}, f = ${family}In`;
-      entries.push({ name, kind: 'formula', formula, easing: easing as EasingFunction });
+      entries.push({ name, kind: 'formula', formula, easing });
     }
   }
   const s = spring();

@@ -60,8 +60,12 @@ for (const [label, contents, budget] of budgets) {
     logLevel: 'silent',
     plugins: [selfReference],
   });
-  if (result.warnings.length > 0) {
-    console.error(`size: ${label}: ${result.warnings.map((w) => w.text).join('; ')}`);
+  // tsup's shared chunks are imported for effect only; a bundler dropping them is the point.
+  const warnings = result.warnings.filter(
+    (w) => !w.text.includes('marked as having no side effects'),
+  );
+  if (warnings.length > 0) {
+    console.error(`size: ${label}: ${warnings.map((w) => w.text).join('; ')}`);
     over++;
     continue;
   }

@@ -63,9 +63,9 @@ interface Builder {
   flag: number[];
 }
 
-const b1 = zeros(3);
-const b2 = zeros(3);
-const b3 = zeros(3);
+const b1 = /*#__PURE__*/ zeros(3);
+const b2 = /*#__PURE__*/ zeros(3);
+const b3 = /*#__PURE__*/ zeros(3);
 
 /**
  * Speed v = |B′| and its t-derivatives v′ = B′·B″/v and v″ = (|B″|² + B′·B‴)/v − (B′·B″)²/v³ of
@@ -162,7 +162,7 @@ function horner(c: ArrayLike<number>, k: number, u: number): number {
   );
 }
 
-const hc = zeros(K);
+const hc = /*#__PURE__*/ zeros(K);
 
 function push(
   b: Builder,
@@ -337,7 +337,7 @@ export function arcLength<P extends Point>(
   return new ArcTable<P>(f, b, total, segS, segFirst, accuracy);
 }
 
-const p3 = zeros(3);
+const p3 = /*#__PURE__*/ zeros(3);
 
 /** The table behind {@link arcLength}: state lives here, methods on the prototype. */
 class ArcTable<P extends Point> implements ArcLength<P> {

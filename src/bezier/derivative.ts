@@ -37,7 +37,7 @@ function hodographs(c: number[], n: number): number[][] {
   return out;
 }
 
-const v = zeros(3);
+const v = /*#__PURE__*/ zeros(3);
 
 /**
  * Writes the unit tangent at t of a flat curve into `out` and returns the order of the derivative
@@ -72,7 +72,7 @@ export function unitTangentFlat(c: number[], n: number, t: number, out: number[]
   return 0;
 }
 
-const tan = zeros(3);
+const tan = /*#__PURE__*/ zeros(3);
 
 /**
  * The unit tangent B′(t)/|B′(t)|, t ∈ [0, 1]. Never NaN: where B′ vanishes (a collapsed handle
@@ -141,8 +141,8 @@ export function perpendicular(t: number[], out: number[]): void {
   out[2] = z / m;
 }
 
-const d1 = zeros(3);
-const d2 = zeros(3);
+const d1 = /*#__PURE__*/ zeros(3);
+const d2 = /*#__PURE__*/ zeros(3);
 
 /**
  * Curvature κ(t), t ∈ [0, 1]: signed in 2D, κ = (x′y″ − y′x″)/|B′|³ (positive when the curve turns

@@ -8,7 +8,7 @@ const roots: number[] = [];
 import type { Flat } from './flat';
 import { bernsteinProduct, evalFlat, zeros } from './kernel';
 
-const tmp = zeros(3);
+const tmp = /*#__PURE__*/ zeros(3);
 
 /** |B′(t)| from a hodograph of degree m stored at h[off …]. */
 export function speedAt(h: number[], off: number, m: number, t: number): number {

@@ -36,7 +36,7 @@ const DEG_PER_RAD = 180 / Math.PI;
 const RAD_PER_DEG = Math.PI / 180;
 
 /** Canonical factor and base type of each supported unit (canonical: px, deg, s, Hz, dppx). */
-const UNITS = new Map<string, readonly [number, number]>(
+const UNITS = /*#__PURE__*/ new Map<string, readonly [number, number]>(
   Object.entries({
     px: [1, 0],
     cm: [PX_PER_CM, 0],
