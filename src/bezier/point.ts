@@ -46,23 +46,94 @@ export function bernstein(n: number, i: number, t: number): number {
  * exactly. t ∈ [0, 1]. Throws TypeError/RangeError for a bad curve or t.
  */
 export function bezierPoint<P extends Point>(curve: Curve<P>, t: number): P {
-  if (Array.isArray(curve) && curve.length === 4 && t > 0 && t < 1) {
-    // Fast path for the common cubic: validate by the result. With 0 < t < 1 every Bernstein
-    // weight is positive (or underflows to 0, and 0·±Infinity = NaN), so a non-finite or missing
-    // coordinate makes the sum non-finite; then the full check below names the culprit.
-    const p0 = curve[0];
-    const p1 = curve[1];
-    const p2 = curve[2];
-    const p3 = curve[3];
+  if (t > 0 && t < 1) {
+    // Fast path for the common 2D cubic, kept under V8's inlining budget so that the call inlines
+    // and its result object can be scalar-replaced. It validates by the result: with 0 < t < 1
+    // every Bernstein weight is positive (or underflows to 0, and 0·±Infinity = NaN), so a
+    // non-finite or missing coordinate makes the sum non-finite; typeof guards catch strings and
+    // null (which arithmetic would coerce) and the z checks catch mixed 2D/3D points. A null point
+    // or no curve makes a property read throw. In every such case the full check below names the
+    // culprit.
+    try {
+      if (curve.length === 4) {
+        const p0 = curve[0];
+        const p1 = curve[1];
+        const p2 = curve[2];
+        const p3 = curve[3];
+        if (p0.z !== undefined) return cubicPoint3(curve, t);
+        const x0 = p0.x;
+        const x1 = p1.x;
+        const x2 = p2.x;
+        const x3 = p3.x;
+        const y0 = p0.y;
+        const y1 = p1.y;
+        const y2 = p2.y;
+        const y3 = p3.y;
+        const s = 1 - t;
+        const a = s * s * s;
+        const b = 3 * s * s * t;
+        const c = 3 * s * t * t;
+        const d = t * t * t;
+        const x = a * x0 + b * x1 + c * x2 + d * x3;
+        const y = a * y0 + b * y1 + c * y2 + d * y3;
+        if (
+          x - x === 0 &&
+          y - y === 0 &&
+          typeof x0 === 'number' &&
+          typeof x1 === 'number' &&
+          typeof x2 === 'number' &&
+          typeof x3 === 'number' &&
+          typeof y0 === 'number' &&
+          typeof y1 === 'number' &&
+          typeof y2 === 'number' &&
+          typeof y3 === 'number' &&
+          p1.z === undefined &&
+          p2.z === undefined &&
+          p3.z === undefined &&
+          Array.isArray(curve)
+        ) {
+          return { x, y } as unknown as P;
+        }
+      }
+    } catch {
+      // fall through to the full check, which throws the documented error
+    }
+  }
+  return bezierPointChecked(curve, t);
+}
+
+/** The 3D cubic at 0 < t < 1 (p0.z is defined), validated by the result like the 2D fast path. */
+function cubicPoint3<P extends Point>(curve: Curve<P>, t: number): P {
+  const p0 = curve[0];
+  const p1 = curve[1];
+  const p2 = curve[2];
+  const p3 = curve[3];
+  if (
+    Array.isArray(curve) &&
+    typeof p1 === 'object' &&
+    p1 !== null &&
+    typeof p2 === 'object' &&
+    p2 !== null &&
+    typeof p3 === 'object' &&
+    p3 !== null
+  ) {
+    const z0 = p0.z;
+    const z1 = p1.z;
+    const z2 = p2.z;
+    const z3 = p3.z;
     if (
-      typeof p0 === 'object' &&
-      p0 !== null &&
-      typeof p1 === 'object' &&
-      p1 !== null &&
-      typeof p2 === 'object' &&
-      p2 !== null &&
-      typeof p3 === 'object' &&
-      p3 !== null
+      typeof p0.x === 'number' &&
+      typeof p1.x === 'number' &&
+      typeof p2.x === 'number' &&
+      typeof p3.x === 'number' &&
+      typeof p0.y === 'number' &&
+      typeof p1.y === 'number' &&
+      typeof p2.y === 'number' &&
+      typeof p3.y === 'number' &&
+      typeof z0 === 'number' &&
+      typeof z1 === 'number' &&
+      typeof z2 === 'number' &&
+      typeof z3 === 'number'
     ) {
       const s = 1 - t;
       const a = s * s * s;
@@ -71,32 +142,8 @@ export function bezierPoint<P extends Point>(curve: Curve<P>, t: number): P {
       const d = t * t * t;
       const x = a * p0.x + b * p1.x + c * p2.x + d * p3.x;
       const y = a * p0.y + b * p1.y + c * p2.y + d * p3.y;
-      // typeof guards keep strings and null (which arithmetic would coerce) for the full check.
-      const numbers =
-        typeof p0.x === 'number' &&
-        typeof p1.x === 'number' &&
-        typeof p2.x === 'number' &&
-        typeof p3.x === 'number' &&
-        typeof p0.y === 'number' &&
-        typeof p1.y === 'number' &&
-        typeof p2.y === 'number' &&
-        typeof p3.y === 'number' &&
-        x - x === 0 &&
-        y - y === 0;
-      if (p0.z === undefined) {
-        if (numbers && p1.z === undefined && p2.z === undefined && p3.z === undefined) {
-          return { x, y } as unknown as P;
-        }
-      } else if (
-        numbers &&
-        typeof p0.z === 'number' &&
-        typeof p1.z === 'number' &&
-        typeof p2.z === 'number' &&
-        typeof p3.z === 'number'
-      ) {
-        const z = a * p0.z + b * p1.z + c * p2.z + d * p3.z;
-        if (z - z === 0) return { x, y, z } as unknown as P;
-      }
+      const z = a * z0 + b * z1 + c * z2 + d * z3;
+      if (x - x === 0 && y - y === 0 && z - z === 0) return { x, y, z } as unknown as P;
     }
   }
   return bezierPointChecked(curve, t);

@@ -186,5 +186,21 @@ describe('bezierPoint fast path (cubics) validates like the general path', () =>
       { x: 3, y: 0, z: 0 },
     ];
     expect(() => bezierPoint(c3 as never, 0.5)).toThrow(TypeError);
+    const p3 = { x: 1, y: 1, z: 1 };
+    expect(() => bezierPoint([p3, p3, null, p3] as never, 0.5)).toThrow(
+      /bezierPoint: curve\[2\] must be a point/,
+    );
+    expect(() => bezierPoint([p3, p3, { x: 1, y: 1, z: '1' }, p3] as never, 0.5)).toThrow(
+      /curve\[2\]\.z must be a finite number/,
+    );
+    expect(() => bezierPoint([p3, p3, { x: 1, y: 1 }, p3] as never, 0.5)).toThrow(
+      /mixed 2D and 3D/,
+    );
+    expect(() => bezierPoint(null as never, 0.5)).toThrow(/bezierPoint: curve/);
+    const like = { length: 4, 0: p3, 1: p3, 2: p3, 3: p3 };
+    expect(() => bezierPoint(like as never, 0.5)).toThrow(TypeError);
+    expect(() => bezierPoint([null, p3, p3, p3] as never, 0.5)).toThrow(
+      /curve\[0\] must be a point/,
+    );
   });
 });
