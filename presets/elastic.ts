@@ -59,13 +59,13 @@ export function elastic(
   return shape('elastic', f, df, variant);
 }
 
-const [f, df] = /*#__PURE__*/ curves(1, 0.3);
+const standard = /*#__PURE__*/ curves(1, 0.3);
 
 /** Amplitude 1, period 0.3: oscillates with growing swing, then arrives at 1. */
-export const elasticIn = /*#__PURE__*/ shapeIn(f, df);
+export const elasticIn = /*#__PURE__*/ shapeIn(standard[0], standard[1]);
 /** 1 − elasticIn(1 − x): overshoots to 1.37 and rings down. */
-export const elasticOut = /*#__PURE__*/ shapeOut(f, df);
+export const elasticOut = /*#__PURE__*/ shapeOut(standard[0], standard[1]);
 /** elasticIn on the first half, its reflection on the second. */
-export const elasticInOut = /*#__PURE__*/ shapeInOut(f, df);
+export const elasticInOut = /*#__PURE__*/ shapeInOut(standard[0], standard[1]);
 /** elasticOut on the first half, elasticIn on the second. */
-export const elasticOutIn = /*#__PURE__*/ shapeOutIn(f, df);
+export const elasticOutIn = /*#__PURE__*/ shapeOutIn(standard[0], standard[1]);

@@ -36,33 +36,36 @@ const DEG_PER_RAD = 180 / Math.PI;
 const RAD_PER_DEG = Math.PI / 180;
 
 /** Canonical factor and base type of each supported unit (canonical: px, deg, s, Hz, dppx). */
-const UNITS = /*#__PURE__*/ new Map<string, readonly [number, number]>(
-  Object.entries({
-    px: [1, 0],
-    cm: [PX_PER_CM, 0],
-    mm: [PX_PER_CM / 10, 0],
-    q: [PX_PER_CM / 40, 0],
-    in: [96, 0],
-    pt: [96 / 72, 0],
-    pc: [16, 0],
-    em: [16, 0],
-    rem: [16, 0],
-    deg: [1, 1],
-    grad: [0.9, 1],
-    rad: [DEG_PER_RAD, 1],
-    turn: [360, 1],
-    s: [1, 2],
-    ms: [0.001, 2],
-    hz: [1, 3],
-    khz: [1000, 3],
-    dppx: [1, 4],
-    x: [1, 4],
-    dpi: [1 / 96, 4],
-    dpcm: [1 / PX_PER_CM, 4],
-  }),
-);
+const UNITS = /*#__PURE__*/ unitTable();
+function unitTable(): Map<string, readonly [number, number]> {
+  return new Map<string, readonly [number, number]>(
+    Object.entries({
+      px: [1, 0],
+      cm: [PX_PER_CM, 0],
+      mm: [PX_PER_CM / 10, 0],
+      q: [PX_PER_CM / 40, 0],
+      in: [96, 0],
+      pt: [96 / 72, 0],
+      pc: [16, 0],
+      em: [16, 0],
+      rem: [16, 0],
+      deg: [1, 1],
+      grad: [0.9, 1],
+      rad: [DEG_PER_RAD, 1],
+      turn: [360, 1],
+      s: [1, 2],
+      ms: [0.001, 2],
+      hz: [1, 3],
+      khz: [1000, 3],
+      dppx: [1, 4],
+      x: [1, 4],
+      dpi: [1 / 96, 4],
+      dpcm: [1 / PX_PER_CM, 4],
+    }),
+  );
+}
 /** The math constants (CSS Values 4 §10.7.1), matched ASCII case-insensitively. */
-const CONSTANTS = new Map<string, number>([
+const CONSTANTS = /*#__PURE__*/ new Map<string, number>([
   ['e', Math.E],
   ['pi', Math.PI],
   ['infinity', Number.POSITIVE_INFINITY],
