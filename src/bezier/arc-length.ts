@@ -17,8 +17,43 @@ export const DEFAULT_ARC_ACCURACY = 1e-8;
 const MAX_DEPTH = 30;
 /** An end speed below this fraction of the interval's mean speed counts as zero (cusp). */
 const ZERO_SPEED = 1e-6;
-/** Initial intervals per unit of segment parameter, before adaptive halving. */
-const INITIAL = 4;
+/**
+ * Initial intervals per unit of segment parameter, before adaptive halving: up to INITIAL for a
+ * segment whose hodograph turns or changes length a lot (see `initialDensity`), down to 2 for a
+ * nearly straight, nearly uniform one. Starting near the final count saves the refinement levels
+ * above it (each costs 8 speed evaluations, the speed derivatives and a septic).
+ */
+const INITIAL = 12;
+
+/**
+ * How hard segment i is to invert, in [1/6, 1]: the spread of its hodograph control points,
+ * (max|Qⱼ| − min|Qⱼ|)/max|Qⱼ| plus the angle between the first and the last over π/2, capped.
+ */
+function initialDensity(f: Flat, i: number): number {
+  const n = f.deg[i];
+  if (n < 2) return 1 / 6;
+  const h = f.hod;
+  const o = f.hoff[i];
+  let lo = Number.POSITIVE_INFINITY;
+  let hi = 0;
+  for (let j = 0; j < n; j++) {
+    const v = Math.hypot(h[o + 3 * j], h[o + 3 * j + 1], h[o + 3 * j + 2]);
+    lo = Math.min(lo, v);
+    hi = Math.max(hi, v);
+  }
+  if (!(lo > 0)) return 1;
+  const e = o + 3 * (n - 1);
+  const dot = h[o] * h[e] + h[o + 1] * h[e + 1] + h[o + 2] * h[e + 2];
+  const cos = Math.max(
+    -1,
+    Math.min(
+      1,
+      dot / (Math.hypot(h[o], h[o + 1], h[o + 2]) * Math.hypot(h[e], h[e + 1], h[e + 2])),
+    ),
+  );
+  const spread = (hi - lo) / hi + Math.acos(cos) / (0.5 * Math.PI);
+  return Math.max(1 / 6, Math.min(1, spread));
+}
 
 /**
  * A constant-speed parameterization: distance s ∈ [0, length] ↔ curve parameter.
@@ -259,6 +294,31 @@ function gl4(f: Flat, i: number, a: number, b: number): number {
   const hod = f.hod;
   const o = f.hoff[i];
   const d = Math.max(f.deg[i] - 1, 0);
+  if (d === 2) {
+    // Cubic segment: the quadratic hodograph inline (Bernstein form, as in speedAt).
+    const x0 = hod[o];
+    const y0 = hod[o + 1];
+    const z0 = hod[o + 2];
+    const x1 = hod[o + 3];
+    const y1 = hod[o + 4];
+    const z1 = hod[o + 5];
+    const x2 = hod[o + 6];
+    const y2 = hod[o + 7];
+    const z2 = hod[o + 8];
+    let sum = 0;
+    for (let k = 0; k < 4; k++) {
+      const t = m + h * (k === 0 ? -X1 : k === 1 ? X1 : k === 2 ? -X2 : X2);
+      const s = 1 - t;
+      const p = s * s;
+      const q = 2 * s * t;
+      const r = t * t;
+      const x = p * x0 + q * x1 + r * x2;
+      const y = p * y0 + q * y1 + r * y2;
+      const z = p * z0 + q * z1 + r * z2;
+      sum += (k < 2 ? W1 : W2) * Math.sqrt(x * x + y * y + z * z);
+    }
+    return h * sum;
+  }
   return (
     h *
     (W1 * (speedAt(hod, o, d, m - h * X1) + speedAt(hod, o, d, m + h * X1)) +
@@ -300,11 +360,12 @@ export function arcLength<P extends Point>(
     segS[i] = total;
     segFirst[i] = b.starts.length;
     const breaks = speedBreaks(f, i);
+    const density = initialDensity(f, i);
     const cuts: number[] = [];
     for (let k = 0; k + 1 < breaks.length; k++) {
       const a = breaks[k];
       const e = breaks[k + 1];
-      const pieces = Math.max(1, Math.round(INITIAL * (e - a)));
+      const pieces = Math.max(1, Math.round(density * INITIAL * (e - a)));
       for (let j = 0; j < pieces; j++) cuts.push(a + ((e - a) * j) / pieces);
     }
     cuts.push(1);
