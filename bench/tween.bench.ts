@@ -196,8 +196,7 @@ function floor(): Contender {
       for (let i = 0; i < objs.length; i++) {
         let p = (t - (start[i] as number)) * (inverse[i] as number);
         // biome-ignore lint/complexity/useMathMinMax: the floor is the barest loop
-        // biome-ignore lint/complexity/useMathMinMax: the floor is the barest loop
-      p = p < 0 ? 0 : p > 1 ? 1 : p;
+        p = p < 0 ? 0 : p > 1 ? 1 : p;
         const e = ease(p);
         (objs[i] as { x: number }).x = (from[i] as number) * (1 - e) + (to[i] as number) * e;
       }

@@ -262,25 +262,25 @@ export class Channel {
     this.n = n;
     const shared =
       frames === PAIR ? NONE_IMPLICIT : frames === TO_ONLY ? FIRST_IMPLICIT : undefined;
-    const implicit: number[] = [];
-    const values: number[] = new Array(n * width).fill(0);
+    const implicit: number[] | undefined = shared === undefined ? [] : undefined;
+    const values: number[] = frames === PAIR ? [a, b] : new Array(n * width).fill(0);
     let plain = true;
-    if (lead && shared === undefined) implicit.push(0);
+    if (lead) implicit?.push(0);
     for (let i = 0; i < frames.length; i++) {
       const frame = frames[i] as RawKeyframe;
       const at = i + lead;
       if (frame.easing !== undefined) plain = false;
       const value = frames === PAIR ? (i === 0 ? a : b) : frames === TO_ONLY ? a : frame.value;
       if (value === undefined) {
-        if (shared === undefined) implicit.push(at);
+        implicit?.push(at);
       } else if (dim === 0) values[at] = value as number;
       else
         for (let k = 0; k < width; k++)
           values[at * width + k] = (value as readonly number[])[k] as number;
     }
-    if (trail && shared === undefined) implicit.push(n - 1);
+    if (trail) implicit?.push(n - 1);
     this.values = values;
-    this.implicit = shared ?? implicit;
+    this.implicit = shared ?? implicit ?? NONE_IMPLICIT;
     if (n === 2) this.offsets = OFFSETS_01;
     else {
       const offsets: number[] = new Array(n);
@@ -445,8 +445,12 @@ export class KeyframeEffect implements Effect {
       this.channels = channels;
       return;
     }
+    const simple = this.simpleForm(keyframes);
+    if (simple !== undefined) {
+      this.channels = simple;
+      return;
+    }
     this.channels = [];
-    if (this.simpleForm(keyframes)) return;
     for (const [key, frames] of perProperty(keyframes, this.record)) {
       const vector = frames.find((f) => f.value !== undefined && isVector(f.value));
       const dim = vector ? (vector.value as readonly number[]).length : 0;
@@ -484,14 +488,16 @@ export class KeyframeEffect implements Effect {
 
   /**
    * The common form `{ x: [a, b] }` / `{ x: b }` (numbers only, no offset or easing lists),
-   * built without the general parser. Returns false, having built nothing, for anything else.
+   * built without the general parser. Returns undefined, having built nothing, for anything else.
    */
-  private simpleForm(keyframes: Keyframes): boolean {
+  private simpleForm(keyframes: Keyframes): Channel[] | undefined {
     if (Array.isArray(keyframes) || typeof keyframes !== 'object' || keyframes === null)
-      return false;
+      return undefined;
     const record = keyframes as Readonly<Record<string, unknown>>;
+    let count = 0;
     for (const key in record) {
-      if (!Object.hasOwn(record, key)) return false;
+      count++;
+      if (!Object.hasOwn(record, key)) return undefined;
       if (
         key === 'offset' ||
         key === 'easing' ||
@@ -499,11 +505,11 @@ export class KeyframeEffect implements Effect {
         key === 'from' ||
         key === 'to'
       )
-        return false;
+        return undefined;
       const v = record[key];
       if (typeof v === 'number') {
-        if (!Number.isFinite(v) || typeof this.record[key] !== 'number') return false;
-      } else if (!Array.isArray(v) || v.length !== 2) return false;
+        if (!Number.isFinite(v) || typeof this.record[key] !== 'number') return undefined;
+      } else if (!Array.isArray(v) || v.length !== 2) return undefined;
       else {
         const a: unknown = v[0];
         const b: unknown = v[1];
@@ -513,18 +519,20 @@ export class KeyframeEffect implements Effect {
           !Number.isFinite(a) ||
           !Number.isFinite(b)
         )
-          return false;
+          return undefined;
       }
     }
+    // Sized exactly: `[]` + push would reserve room for 17 channels.
+    const channels: Channel[] = new Array(count);
+    let i = 0;
     for (const key in record) {
       const v = record[key] as number | readonly [number, number];
-      this.channels.push(
+      channels[i++] =
         typeof v === 'number'
           ? new Channel(key, TO_ONLY, 0, v)
-          : new Channel(key, PAIR, 0, v[0], v[1]),
-      );
+          : new Channel(key, PAIR, 0, v[0], v[1]);
     }
-    return true;
+    return channels;
   }
 
   /** @internal The single plain number channel, once captured (the scheduler writes it inline). */

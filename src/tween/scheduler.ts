@@ -163,6 +163,8 @@ function invalidState(message: string): Error {
 
 function noop(): void {}
 
+const NO_OPTIONS: AnimateOptions = /*#__PURE__*/ Object.freeze({});
+
 /** The before-active boundary max(min(delay, endTime), 0) (web-animations-1 §4.6.7). */
 function beforeActive(t: NormalizedTiming): number {
   return Math.max(Math.min(t.delay, t.endTime), 0);
@@ -594,6 +596,16 @@ export class Scheduler {
   private _inTick = false;
   private _stepLength = 0;
   private readonly _out: ComputedTiming = createComputedTiming();
+  // The `_timing` cache: the members of the last timing `animate` normalized, and the result.
+  private _lastTiming: NormalizedTiming | undefined = undefined;
+  private _lastDuration: unknown = undefined;
+  private _lastEasing: unknown = undefined;
+  private _lastDelay: unknown = undefined;
+  private _lastEndDelay: unknown = undefined;
+  private _lastIterations: unknown = undefined;
+  private _lastIterationStart: unknown = undefined;
+  private _lastDirection: unknown = undefined;
+  private _lastFill: unknown = undefined;
 
   constructor(options: SchedulerOptions = {}) {
     if (typeof options !== 'object' || options === null) {
@@ -661,9 +673,65 @@ export class Scheduler {
    * playing at once (its start time resolves on the next tick).
    */
   animate(target: object, keyframes: Keyframes, timing?: number | AnimateOptions): Tween {
-    const options = typeof timing === 'number' ? { duration: timing } : (timing ?? {});
-    const effect = new KeyframeEffect(target, keyframes, this.normalize(options));
-    return this.play(effect, options);
+    const options = typeof timing === 'number' ? NO_OPTIONS : (timing ?? NO_OPTIONS);
+    const normalized =
+      this.defaults !== undefined
+        ? this.normalize(timing ?? NO_OPTIONS)
+        : typeof timing === 'number'
+          ? this._timing(timing, undefined)
+          : typeof options === 'object' && options !== null
+            ? this._timing(options.duration, options)
+            : this.normalize(options);
+    return this.play(new KeyframeEffect(target, keyframes, normalized), options);
+  }
+
+  /**
+   * `normalize` with a one-entry cache (no `defaults`): a timing whose members are the same
+   * values (`Object.is`; an easing string by its text, a function by identity) as the previous
+   * call's shares its `NormalizedTiming` (an immutable value). Each member is read once.
+   */
+  private _timing(duration: unknown, input: EffectTiming | undefined): NormalizedTiming {
+    const delay = input?.delay;
+    const endDelay = input?.endDelay;
+    const iterations = input?.iterations;
+    const iterationStart = input?.iterationStart;
+    const direction = input?.direction;
+    const fill = input?.fill;
+    const easing = input?.easing;
+    const last = this._lastTiming;
+    if (
+      last !== undefined &&
+      Object.is(duration, this._lastDuration) &&
+      easing === this._lastEasing &&
+      Object.is(delay, this._lastDelay) &&
+      Object.is(endDelay, this._lastEndDelay) &&
+      Object.is(iterations, this._lastIterations) &&
+      Object.is(iterationStart, this._lastIterationStart) &&
+      direction === this._lastDirection &&
+      fill === this._lastFill
+    ) {
+      return last;
+    }
+    const normalized = this.normalize({
+      delay,
+      endDelay,
+      duration,
+      iterations,
+      iterationStart,
+      direction,
+      fill,
+      easing,
+    } as EffectTiming);
+    this._lastTiming = normalized;
+    this._lastDuration = duration;
+    this._lastEasing = easing;
+    this._lastDelay = delay;
+    this._lastEndDelay = endDelay;
+    this._lastIterations = iterations;
+    this._lastIterationStart = iterationStart;
+    this._lastDirection = direction;
+    this._lastFill = fill;
+    return normalized;
   }
 
   /**
@@ -797,6 +865,7 @@ export class Scheduler {
       }
       const pending = this._pending;
       if (pending.length > 0) {
+        this._reserve(this._active.length + pending.length);
         for (let i = 0; i < pending.length; i++) {
           const tween = pending[i] as Tween;
           tween._where = NOWHERE;
@@ -1141,13 +1210,18 @@ export class Scheduler {
     this._easings.push(tween._effect.timing.easing);
     this._targets.push(null);
     this._keys.push('');
-    if ((i + 1) * STRIDE > this._data.length) {
-      const grown = new Float64Array(this._data.length * 2);
-      grown.set(this._data);
-      this._data = grown;
-    }
+    if ((i + 1) * STRIDE > this._data.length) this._reserve(i + 1);
     this._data[i * STRIDE + F_FLAGS] = 0;
     this._wakeClock();
+  }
+
+  /** Grows `_data` (at least doubling it) to hold `rows` rows: one copy for a whole batch of adds. */
+  private _reserve(rows: number): void {
+    const data = this._data;
+    if (rows * STRIDE <= data.length) return;
+    const grown = new Float64Array(Math.max(rows * STRIDE, data.length * 2));
+    grown.set(data);
+    this._data = grown;
   }
 
   /** @internal Takes a tween out of whichever list holds it (a stale handle is a no-op). */

@@ -443,3 +443,58 @@ describe('Web Animations controls', () => {
     }).toThrow(RangeError);
   });
 });
+
+describe('animate: the timing cache', () => {
+  it('identical timing members share one normalized timing; any different member does not', () => {
+    const s = new Scheduler();
+    const a = s.animate({ x: 0 }, { x: [0, 1] }, { duration: 100, easing: 'ease-in' });
+    const b = s.animate({ x: 0 }, { x: [0, 1] }, { duration: 100, easing: 'ease-in' });
+    expect(b.effect.timing).toBe(a.effect.timing);
+    expect(a.effect.timing).toEqual(normalizeTiming({ duration: 100, easing: 'ease-in' }));
+    const c = s.animate({ x: 0 }, { x: [0, 1] }, { duration: 100, easing: 'ease-out' });
+    expect(c.effect.timing).not.toBe(a.effect.timing);
+    expect(c.effect.timing.easingText).toBe('ease-out');
+    const d = s.animate({ x: 0 }, { x: [0, 1] }, { duration: 100, easing: 'ease-out', delay: 5 });
+    expect(d.effect.timing.delay).toBe(5);
+    const e = s.animate({ x: 0 }, { x: [0, 1] }, { duration: 100, easing: 'ease-out', delay: -0 });
+    expect(Object.is(e.effect.timing.delay, -0)).toBe(true);
+    const f = s.animate({ x: 0 }, { x: [0, 1] }, 100);
+    const g = s.animate({ x: 0 }, { x: [0, 1] }, { duration: 100 });
+    expect(g.effect.timing).toBe(f.effect.timing);
+    expect(f.effect.timing).toEqual(normalizeTiming({ duration: 100 }));
+  });
+
+  it('still validates after a hit, and a failed normalization leaves the cache as it was', () => {
+    const s = new Scheduler();
+    const a = s.animate({ x: 0 }, { x: [0, 1] }, { duration: 100 });
+    expect(() => s.animate({ x: 0 }, { x: [0, 1] }, { duration: Number.NaN })).toThrow(
+      /normalizeTiming: duration/,
+    );
+    expect(() => s.animate({ x: 0 }, { x: [0, 1] }, { duration: 100, easing: 'nope' })).toThrow(
+      TypeError,
+    );
+    expect(s.animate({ x: 0 }, { x: [0, 1] }, { duration: 100 }).effect.timing).toBe(
+      a.effect.timing,
+    );
+  });
+
+  it('with defaults, the defaults are merged under every timing', () => {
+    const s = new Scheduler({ defaults: { fill: 'forwards', duration: 50 } });
+    expect(s.animate({ x: 0 }, { x: [0, 1] }, { delay: 1 }).effect.timing).toMatchObject({
+      fill: 'forwards',
+      duration: 50,
+      delay: 1,
+    });
+    expect(s.animate({ x: 0 }, { x: [0, 1] }, 20).effect.timing.duration).toBe(20);
+  });
+});
+
+describe('animate: defaults under a duration', () => {
+  it('a number timing keeps every default but the duration', () => {
+    const s = new Scheduler({ defaults: { fill: 'forwards', delay: 3, easing: 'ease-in' } });
+    const t = s.animate({ x: 0 }, { x: [0, 1] }, 20).effect.timing;
+    expect(t).toEqual(
+      normalizeTiming({ fill: 'forwards', delay: 3, easing: 'ease-in', duration: 20 }),
+    );
+  });
+});
