@@ -2,13 +2,8 @@
  * Interpolation between keyframe values.
  */
 
-/**
- * Linear interpolation `a·(1 − t) + b·t`: exactly `a` at t = 0 and exactly `b` at t = 1 (the
- * form `a + (b − a)·t` can miss `b` by an ulp); any real t extrapolates along the line.
- */
-export function lerp(a: number, b: number, t: number): number {
-  return a * (1 - t) + b * t;
-}
+// One lerp for the whole library (exact at both ends): the geometry module's.
+export { lerp } from '../bezier/point';
 
 /**
  * Element-wise `lerp` of two equally long arrays into `out` (allocation-free); returns `out`.
