@@ -6,8 +6,9 @@
  * 0 → 100 over 100 s with the same quadratic in-out easing function, all mid-flight.
  * Measured: ns per tween per frame, bytes allocated per frame (heapUsed delta over frames with
  * a semi-space large enough that no scavenge runs; "gc" marks a run where one did), create +
- * first frame per tween, and the typed-array batch against its floor. Every contender's values
- * are checked against 100·ease((t − t0)/100 s) before its figures count.
+ * first frame per tween (cold, then warm: best of 5 fresh rounds), and the typed-array batch
+ * against its floor. Every contender's values are checked against 100·ease((t − t0)/100 s)
+ * before its figures count.
  *
  *   npx tsx bench/tween.bench.ts          (re-runs itself with --expose-gc --max-semi-space-size=256)
  */
@@ -213,17 +214,22 @@ interface Result {
   ns: number;
   bytes: string;
   create: number;
+  /** create + first frame again after warm-up, best of 5 rounds. */
+  warm: number;
   error: number;
+}
+
+function targetClass(): new () => { x: number } {
+  return class {
+    x = 0.5;
+  };
 }
 
 /**
  * Fresh objects of a fresh class for every run, so that no contender inherits another's hidden
  * class or allocation-site feedback; `x` holds a double from the start.
  */
-function makeObjects(n: number): { x: number }[] {
-  const Target = class {
-    x = 0.5;
-  };
+function makeObjects(n: number, Target = targetClass()): { x: number }[] {
   const objects: { x: number }[] = [];
   for (let i = 0; i < n; i++) objects.push(new Target());
   for (const o of objects) o.x = 0;
@@ -233,7 +239,8 @@ function makeObjects(n: number): { x: number }[] {
 function measure(c: Contender, n: number): Result {
   T0 = fakeNow + 10 * DURATION; // time only moves forwards, for every contender
   fakeNow = T0;
-  const objects = makeObjects(n);
+  const Target = targetClass();
+  const objects = makeObjects(n, Target);
   gc();
   const c0 = now();
   c.setup(objects);
@@ -271,7 +278,20 @@ function measure(c: Contender, n: number): Result {
   let error = 0;
   for (const o of objects) error = Math.max(error, Math.abs(o.x - expected));
   c.teardown();
-  return { ns: (best * 1e6) / n, bytes, create, error };
+  // Create again, warm: fresh objects of the same class each round (no new hidden class for
+  // the write sites), best of 5 (the first figure above is cold).
+  let warm = Number.POSITIVE_INFINITY;
+  for (let round = 0; round < 5; round++) {
+    T0 = fakeNow + 10 * DURATION;
+    fakeNow = T0;
+    const fresh = makeObjects(n, Target);
+    gc();
+    const w0 = now();
+    c.setup(fresh);
+    warm = Math.min(warm, ((now() - w0) * 1e6) / n);
+    c.teardown();
+  }
+  return { ns: (best * 1e6) / n, bytes, create, warm, error };
 }
 
 function batchVsFloor(n: number): { batch: number; floor: number; error: number } {
@@ -344,7 +364,10 @@ for (const n of [1_000, 10_000, 100_000]) {
   for (const c of contenders) {
     if (c.name.startsWith('Motion') && n > 10_000 && process.env.BENCH_MOTION_1E5 !== '1') {
       // Motion needs ~10 ms per 10^4 tweens per frame; at 10^5 it is run on request only.
-      rows.push([c.name, { ns: Number.NaN, bytes: '-', create: Number.NaN, error: 0 }]);
+      rows.push([
+        c.name,
+        { ns: Number.NaN, bytes: '-', create: Number.NaN, warm: Number.NaN, error: 0 },
+      ]);
       continue;
     }
     rows.push([c.name, measure(c, n)]);
@@ -352,21 +375,23 @@ for (const n of [1_000, 10_000, 100_000]) {
   const ours = rows.find(([name]) => name === 'casteljau')?.[1];
   const peers = rows.filter(([name]) => name !== 'casteljau' && !name.startsWith('floor'));
   const fastest = Math.min(...peers.map(([, r]) => r.ns).filter((x) => !Number.isNaN(x)));
-  const gsapCreate = rows.find(([name]) => name.startsWith('GSAP'))?.[1].create ?? Number.NaN;
+  const gsapRow = rows.find(([name]) => name.startsWith('GSAP'))?.[1];
+  const gsapCreate = gsapRow?.create ?? Number.NaN;
+  const gsapWarm = gsapRow?.warm ?? Number.NaN;
   console.log(`\nN = ${n}`);
   console.log(
-    '| contender | ns / tween / frame | × casteljau | bytes / frame | create + first frame (ns / tween) | max |error| |',
+    '| contender | ns / tween / frame | × casteljau | bytes / frame | create + first frame, cold (ns / tween) | warm, best of 5 | max |error| |',
   );
-  console.log('|---|---:|---:|---:|---:|---:|');
+  console.log('|---|---:|---:|---:|---:|---:|---:|');
   for (const [name, r] of rows) {
     const ratio = ours ? r.ns / ours.ns : Number.NaN;
     console.log(
-      `| ${name} | ${fmt(r.ns)} | ${fmt(ratio, 2)} | ${r.bytes} | ${fmt(r.create)} | ${r.error.toExponential(1)} |`,
+      `| ${name} | ${fmt(r.ns)} | ${fmt(ratio, 2)} | ${r.bytes} | ${fmt(r.create)} | ${fmt(r.warm)} | ${r.error.toExponential(1)} |`,
     );
   }
   if (ours) {
     console.log(
-      `casteljau per frame = ${(ours.ns / fastest).toFixed(3)} × fastest peer (target ≤ 0.25); create = ${(ours.create / gsapCreate).toFixed(3)} × GSAP (target ≤ 0.25)`,
+      `casteljau per frame = ${(ours.ns / fastest).toFixed(3)} × fastest peer (target ≤ 0.25); create = ${(ours.create / gsapCreate).toFixed(3)} × GSAP cold, ${(ours.warm / gsapWarm).toFixed(3)} × GSAP warm (target ≤ 0.25)`,
     );
   }
   for (const [name, r] of rows) {
