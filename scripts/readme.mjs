@@ -36,7 +36,11 @@ function nest(markdown, base = 'docs/') {
         (_, open, target) =>
           `${open}${target.startsWith('../') ? target.slice(3) : `${base}${target}`}`,
       );
-      return /^#{1,5} /.test(rebased) ? `#${rebased}` : rebased;
+      const html = rebased.replace(
+        /(<img [^>]*src=")(?!https?:|\/)([^"]+)/g,
+        (_, open, target) => `${open}${base}${target}`,
+      );
+      return /^#{1,5} /.test(html) ? `#${html}` : html;
     })
     .join('\n');
 }
