@@ -4,7 +4,8 @@ export { ease, easeIn, easeInOut, easeOut, linear, stepEnd, stepStart } from './
 export type { LinearStop } from './linear';
 export { piecewiseLinear } from './linear';
 export { parseEasing, tryParseEasing } from './parse';
-export { withDerivative } from './registry';
+export type { EasingDescription, LinearPoint } from './registry';
+export { describeEasing, withDerivative } from './registry';
 export { serializeEasing } from './serialize';
 export { steps } from './steps';
 export type {
