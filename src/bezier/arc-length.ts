@@ -21,9 +21,9 @@ const ZERO_SPEED = 1e-6;
  * Initial intervals per unit of segment parameter, before adaptive halving: up to INITIAL for a
  * segment whose hodograph turns or changes length a lot (see `initialDensity`), down to 2 for a
  * nearly straight, nearly uniform one. Starting near the final count saves the refinement levels
- * above it (each costs 8 speed evaluations, the speed derivatives and a septic).
+ * above it (each costs 8–16 speed evaluations, the speed derivatives and an inverse).
  */
-const INITIAL = 12;
+const INITIAL = 6;
 
 /**
  * How hard segment i is to invert, in [1/6, 1]: the spread of its hodograph control points,
@@ -37,7 +37,10 @@ function initialDensity(f: Flat, i: number): number {
   let lo = Number.POSITIVE_INFINITY;
   let hi = 0;
   for (let j = 0; j < n; j++) {
-    const v = Math.hypot(h[o + 3 * j], h[o + 3 * j + 1], h[o + 3 * j + 2]);
+    const x = h[o + 3 * j];
+    const y = h[o + 3 * j + 1];
+    const z = h[o + 3 * j + 2];
+    const v = Math.sqrt(x * x + y * y + z * z);
     lo = Math.min(lo, v);
     hi = Math.max(hi, v);
   }
@@ -48,7 +51,11 @@ function initialDensity(f: Flat, i: number): number {
     -1,
     Math.min(
       1,
-      dot / (Math.hypot(h[o], h[o + 1], h[o + 2]) * Math.hypot(h[e], h[e + 1], h[e + 2])),
+      dot /
+        Math.sqrt(
+          (h[o] * h[o] + h[o + 1] * h[o + 1] + h[o + 2] * h[o + 2]) *
+            (h[e] * h[e] + h[e + 1] * h[e + 1] + h[e + 2] * h[e + 2]),
+        ),
     ),
   );
   const spread = (hi - lo) / hi + Math.acos(cos) / (0.5 * Math.PI);
@@ -140,8 +147,8 @@ function kinematics(f: Flat, i: number, t: number, out: number[], o: number): vo
   out[o + 2] = (aa + j) / v - (d * d) / (vv * v);
 }
 
-/** Number of stored inverse coefficients per interval (c1..c7). */
-const K = 7;
+/** Number of stored inverse coefficients per interval (c1..c11; a septic leaves c8..c11 zero). */
+const K = 11;
 
 /**
  * Coefficients c1..c7 of the septic Hermite τ(u) = Σ cₖuᵏ that inverts s(t) on one interval in
@@ -185,19 +192,98 @@ function septic(
   out[4] = -84 * A + 39 * B - 7 * C + 0.5 * D;
   out[5] = 70 * A - 34 * B + 6.5 * C - 0.5 * D;
   out[6] = -20 * A + 10 * B - 2 * C + D / 6;
+  for (let k = 7; k < K; k++) out[k] = 0;
+}
+
+/** Normalized inverse Taylor coefficients τ′, τ″/2, τ‴/6 at one node (see `septic`), into d[p …]. */
+function taylor(ds: number, dt: number, kv: number[], o: number, d: number[], p: number): void {
+  const v = kv[o];
+  const v1 = kv[o + 1];
+  d[p] = ds / (dt * v);
+  d[p + 1] = (-0.5 * ds * ds * v1) / (dt * v * v * v);
+  d[p + 2] = (ds * ds * ds * (3 * v1 * v1 - v * kv[o + 2])) / (6 * dt * (v * v * v * v * v));
+}
+
+const tay = /*#__PURE__*/ zeros(3);
+const pt = /*#__PURE__*/ zeros(8);
+
+/**
+ * Coefficients c1..c11 of the degree-11 Hermite τ(u) through three nodes, u = 0, m, 1 with
+ * τ = 0, tm, 1, matching the first three derivatives of the exact inverse at each:
+ * τ = p + ω·q, where p is the two-node septic (`septic`, built with this ds), ω = u⁴(u − 1)⁴
+ * vanishes to fourth order at both ends, and the cubic q makes the Taylor coefficients at m
+ * match (q = (τ − p)/ω there, a triangular solve). Its error is O(ds¹²) and peaks near
+ * u = ½ ∓ 1/(2√3).
+ */
+function undecic(
+  ds: number,
+  dt: number,
+  m: number,
+  tm: number,
+  kin: number[],
+  ka: number,
+  km: number,
+  kb: number,
+  out: number[],
+): void {
+  septic(ds, dt, kin, ka, kin, kb, out);
+  taylor(ds, dt, kin, km, tay, 0);
+  // Taylor coefficients of p at m: repeated synthetic division of p = Σ out[k−1]·uᵏ.
+  pt[0] = 0;
+  for (let k = 0; k < 7; k++) pt[k + 1] = out[k];
+  for (let k = 0; k < 4; k++) for (let j = 6; j >= k; j--) pt[j] += m * pt[j + 1];
+  // Those of ω = g⁴ with g = u² − u: g(m) = G, g′(m) = G1, g″ = 2.
+  const G = m * m - m;
+  const G1 = 2 * m - 1;
+  const G2 = G * G;
+  const w0 = G2 * G2;
+  const w1 = 4 * G2 * G * G1;
+  const w2 = 6 * G2 * G1 * G1 + 4 * G2 * G;
+  const w3 = 4 * G * G1 * G1 * G1 + 12 * G2 * G1;
+  const e0 = tm - pt[0];
+  const e1 = tay[0] - pt[1];
+  const e2 = tay[1] - pt[2];
+  const e3 = tay[2] - pt[3];
+  const r = 1 / w0;
+  const q0 = e0 * r;
+  const q1 = (e1 - w1 * q0) * r;
+  const q2 = (e2 - w1 * q1 - w2 * q0) * r;
+  const q3 = (e3 - w1 * q2 - w2 * q1 - w3 * q0) * r;
+  // q in powers of u, then times ω = u⁴ − 4u⁵ + 6u⁶ − 4u⁷ + u⁸, added to p (out[k] is u^(k+1)).
+  const Q0 = q0 - m * (q1 - m * (q2 - m * q3));
+  const Q1 = q1 - m * (2 * q2 - 3 * m * q3);
+  const Q2 = q2 - 3 * m * q3;
+  const Q3 = q3;
+  out[3] += Q0;
+  out[4] += Q1 - 4 * Q0;
+  out[5] += Q2 - 4 * Q1 + 6 * Q0;
+  out[6] += Q3 - 4 * Q2 + 6 * Q1 - 4 * Q0;
+  out[7] = -4 * Q3 + 6 * Q2 - 4 * Q1 + Q0;
+  out[8] = 6 * Q3 - 4 * Q2 + Q1;
+  out[9] = -4 * Q3 + Q2;
+  out[10] = Q3;
 }
 
 function horner(c: ArrayLike<number>, k: number, u: number): number {
-  return (
-    u *
-    (c[k] +
-      u *
-        (c[k + 1] +
-          u * (c[k + 2] + u * (c[k + 3] + u * (c[k + 4] + u * (c[k + 5] + u * c[k + 6]))))))
-  );
+  let p = c[k + K - 1];
+  for (let j = K - 2; j >= 0; j--) p = c[k + j] + u * p;
+  return u * p;
 }
 
+/** The two points where the three-node inverse's error peaks (u = ½ ∓ 1/(2√3)). */
+const U1 = 0.5 - 0.5 / Math.sqrt(3);
+const U3 = 0.5 + 0.5 / Math.sqrt(3);
+/** Try the three-node inverse only when the septic misses by at most this many tolerances. */
+const GATE = 1e4;
+/**
+ * The halves' sum A + B is O(h⁹) accurate, so its error is about |A + B − W|/255: the three-node
+ * path accepts |A + B − W| up to LOOSE × the length tolerance (its own checks measure with A + B).
+ */
+const LOOSE = 64;
+
 const hc = /*#__PURE__*/ zeros(K);
+/** Scratch stack of end kinematics for `refine` (the build is synchronous, so one suffices). */
+const kin = /*#__PURE__*/ zeros(3 * (MAX_DEPTH + 4));
 
 function push(
   b: Builder,
@@ -275,6 +361,26 @@ function refine(
   const km = r.top;
   r.top += 3;
   kinematics(f, i, split, kin, km);
+  if (
+    hermiteOk &&
+    Math.abs(ds - W) <= LOOSE * r.relTol * W &&
+    Math.abs(A - B) <= GATE * 2 * r.invTol
+  ) {
+    // One level up from the septic's leaves: a degree-11 inverse through the middle pair
+    // (A, split) too, checked where its error peaks.
+    undecic(ds, dt, A / ds, (split - ta) / dt, kin, ka, km, kb, hc);
+    const q1 = horner(hc, 0, U1);
+    const q3 = horner(hc, 0, U3);
+    if (q1 > 0 && q1 < q3 && q3 < 1) {
+      const e1 = gl4(f, i, ta, ta + dt * q1) - U1 * ds;
+      const e3 = gl4(f, i, ta + dt * q3, tb) - (1 - U3) * ds;
+      if (Math.abs(e1) <= r.invTol && Math.abs(e3) <= r.invTol) {
+        r.top = km;
+        push(r.b, i, s0, ds, ta, dt, 0);
+        return ds;
+      }
+    }
+  }
   const left = refine(r, ta, split, A, ka, km, s0, depth + 1);
   const right = refine(r, split, tb, B, km, kb, s0 + left, depth + 1);
   r.top = km;
@@ -334,14 +440,17 @@ function gl4(f: Flat, i: number, a: number, b: number): number {
  * interval, (1) 4-point Gauss–Legendre over the whole and over two halves agree to
  * `accuracy`/2 relative, and (2) a septic Hermite inverse t(s), built from the speed and its
  * first two t-derivatives at the interval's ends (see `septic`), maps the interval's middle
- * distance to within `accuracy`/2 × (segment length) of it (its error peaks there). `pointAt`
- * then costs a bucket lookup, a degree-7 Horner step and one evaluation, with no root finding.
+ * distance to within `accuracy`/2 × (segment length) of it (its error peaks there). An interval
+ * whose septic misses but whose halves' length is good instead gets the degree-11 inverse through
+ * the middle pair too (see `undecic`), checked the same way at its two error peaks; it passes at
+ * about twice the septic's interval width, which halves the table. `pointAt` then costs a bucket
+ * lookup, a degree-11 Horner step and one evaluation, with no root finding.
  * Intervals next to a zero speed (where the inverse has an infinite slope) are marked, and there
  * `tAt` runs Newton's method on s(t) kept inside the interval, with a bisection fallback.
  *
  * Accuracy: along-path error |s(tAt(s)) − s| ≤ `accuracy` × length, relative (default 1e-8;
- * measured 2–4e-9 × length on the test cubics and a 50-point road).
- * Cost: 12–27 intervals per cubic segment at the default (a few µs to build, see bench/bezier.md);
+ * measured 0.3–5e-9 × length on the test cubics, 1.4e-10 on a 50-point road).
+ * Cost: 3–11 intervals per cubic segment at the default (a few µs to build, see bench/bezier.md);
  * `accuracy: 1e-6` builds fewer for tables rebuilt every frame.
  * Throws TypeError/RangeError for a bad curve, path or accuracy.
  */
@@ -355,7 +464,6 @@ export function arcLength<P extends Point>(
   const segS = zeros(f.count + 1);
   const segFirst = zeros(f.count + 1);
   let total = 0;
-  const kin = zeros(3 * (MAX_DEPTH + 4));
   for (let i = 0; i < f.count; i++) {
     segS[i] = total;
     segFirst[i] = b.starts.length;
