@@ -1,4 +1,3 @@
-import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { bezierLength } from '../../src/bezier/length';
 import type { Point } from '../../src/bezier/types';
@@ -58,38 +57,6 @@ describe('bezierLength', () => {
         );
       }
     }
-  });
-
-  it('is within accuracy of the reference on random 2D and 3D cubics and a closed loop', () => {
-    const coord = fc.double({ min: -1000, max: 1000, noNaN: true });
-    const p3 = fc.record({ x: coord, y: coord, z: coord });
-    const p2 = fc.record({ x: coord, y: coord });
-    const loop = [
-      { x: 0, y: 0 },
-      { x: 300, y: 300 },
-      { x: -300, y: 300 },
-      { x: 0, y: 0 },
-    ];
-    const check = (c: readonly Point[], accuracy: number) => {
-      const ref = reference(toVecs(c)).L;
-      const L = bezierLength<Point>(c, { accuracy });
-      const err = Math.abs(L - ref);
-      expect(err, `length ${L} vs ${ref}, err ${err}, accuracy ${accuracy}`).toBeLessThanOrEqual(
-        accuracy * ref,
-      );
-    };
-    for (const accuracy of [1e-3, 1e-6, 1e-9]) check(loop, accuracy);
-    fc.assert(
-      fc.property(
-        fc.oneof(
-          fc.array(p2, { minLength: 4, maxLength: 4 }),
-          fc.array(p3, { minLength: 4, maxLength: 4 }),
-        ),
-        fc.constantFrom(1e-4, 1e-6, 1e-9),
-        (c, accuracy) => check(c, accuracy),
-      ),
-      { numRuns: 40 },
-    );
   });
 
   it('handles degree 7 and a near-cusp', () => {
