@@ -2,9 +2,8 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { cubicBezier } from '../../src/easing/cubic-bezier';
 import { easingDerivative } from '../../src/easing/derivative';
+import { type Curve, curveOf } from '../support/curve-text';
 import { referenceCubicBezier } from '../support/reference-bezier';
-
-type Curve = readonly [number, number, number, number];
 
 interface Sample {
   easing: string;
@@ -30,23 +29,9 @@ const revive = (v: number | string): number =>
  * chromium mode), not the solver, so the control values are clamped here the same way.
  */
 const FLT_MAX = 3.4028234663852886e38;
-const KEYWORDS: Record<string, Curve> = {
-  ease: [0.25, 0.1, 0.25, 1],
-  'ease-in': [0.42, 0, 1, 1],
-  'ease-out': [0, 0, 0.58, 1],
-  'ease-in-out': [0.42, 0, 0.58, 1],
-};
-function curveOf(text: string): Curve | undefined {
-  const kw = KEYWORDS[text];
-  if (kw) return kw;
-  const m = /^cubic-bezier\(([^)]*)\)$/.exec(text);
-  if (!m?.[1]) return undefined;
-  const v = m[1].split(',').map((s) => Math.min(FLT_MAX, Math.max(-FLT_MAX, Number(s))));
-  return [v[0] as number, v[1] as number, v[2] as number, v[3] as number];
-}
 
 const cubicSamples = fixture.samples
-  .map((s) => ({ s, curve: curveOf(s.easing) }))
+  .map((s) => ({ s, curve: curveOf(s.easing, FLT_MAX) }))
   .filter((e): e is { s: Sample; curve: Curve } => e.curve !== undefined);
 
 describe(`cubicBezier against Chromium ${fixture.chromium} (test/fixtures/chromium-easing.json)`, () => {
@@ -148,7 +133,7 @@ describe("compat: 'chromium' derivative (gfx::CubicBezier::Slope)", () => {
   it('passes the Chromium Slope unit vectors (x clamped to [0, 1])', () => {
     expect(slopes.length).toBe(23);
     for (const v of slopes) {
-      const c = curveOf(v.easing);
+      const c = curveOf(v.easing, FLT_MAX);
       if (!c) throw new Error(v.easing);
       const d = easingDerivative(cubicBezier(...c, { compat: 'chromium' }));
       const got = d(v.input);
@@ -161,7 +146,7 @@ describe("compat: 'chromium' derivative (gfx::CubicBezier::Slope)", () => {
 
   it('the default derivative agrees with Slope inside [0, 1]', () => {
     for (const v of slopes) {
-      const c = curveOf(v.easing);
+      const c = curveOf(v.easing, FLT_MAX);
       if (!c || v.input < 0 || v.input > 1) continue;
       const got = easingDerivative(cubicBezier(...c))(v.input);
       expect(

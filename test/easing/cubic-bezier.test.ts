@@ -3,9 +3,8 @@ import fc from 'fast-check';
 import { afterAll, describe, expect, it } from 'vitest';
 import { cubicBezier } from '../../src/easing/cubic-bezier';
 import { describeEasing } from '../../src/easing/registry';
+import { type Curve, curveOf } from '../support/curve-text';
 import { exactCubicBezier, referenceCubicBezier } from '../support/reference-bezier';
-
-type Curve = readonly [number, number, number, number];
 
 /** mulberry32: a small seeded PRNG, so every run tests the same (curve, x) pairs. */
 function prng(seed: number): () => number {
@@ -459,21 +458,6 @@ const wpt = JSON.parse(
   engine_unit_vectors: EngineVector[];
   engine_range_vectors: EngineVector[];
 };
-const KEYWORDS: Record<string, Curve> = {
-  ease: [0.25, 0.1, 0.25, 1],
-  'ease-in': [0.42, 0, 1, 1],
-  'ease-out': [0, 0, 0.58, 1],
-  'ease-in-out': [0.42, 0, 0.58, 1],
-};
-/** The control values of a `cubic-bezier(…)` or cubic keyword text, else undefined. */
-function curveOf(text: string): Curve | undefined {
-  const kw = KEYWORDS[text];
-  if (kw) return kw;
-  const m = /^cubic-bezier\(([^)]*)\)$/.exec(text);
-  if (!m?.[1]) return undefined;
-  const v = m[1].split(',').map(Number);
-  return [v[0] as number, v[1] as number, v[2] as number, v[3] as number];
-}
 
 describe('cubicBezier: web-platform-tests and engine unit vectors', () => {
   it('passes every WPT output vector made only of cubic easings', () => {
