@@ -20,7 +20,7 @@ const selfReference = {
     b.onResolve({ filter: /^casteljau(\/|$)/ }, (args) => {
       const entry = exports[`.${args.path.slice('casteljau'.length)}`];
       if (!entry) return { errors: [{ text: `no export for ${args.path}` }] };
-      return { path: `${root}${entry.import.slice(2)}` };
+      return { path: `${root}${entry.import.default.slice(2)}` };
     });
   },
 };
@@ -38,14 +38,13 @@ const budgets = [
     'one preset (cubicOut)',
     "import { cubicOut } from 'casteljau/presets'; export { cubicOut };",
     300,
-    610,
   ],
-  ['casteljau/presets (all)', "export * from 'casteljau/presets';", 3000, 10400],
+  ['casteljau/presets (all)', "export * from 'casteljau/presets';", 3000, 10179],
   [
     'one preset (elasticOut)',
     "import { elasticOut } from 'casteljau/presets'; export { elasticOut };",
     300,
-    610,
+    359,
   ],
   ['spring', "import { spring } from 'casteljau/presets'; export { spring };", null],
   ['toLinear', "import { toLinear } from 'casteljau/presets'; export { toLinear };", null],
@@ -75,12 +74,8 @@ for (const [label, contents, target, missedCeiling] of budgets) {
     logLevel: 'silent',
     plugins: [selfReference],
   });
-  // tsup's shared chunks are imported for effect only; a bundler dropping them is the point.
-  const warnings = result.warnings.filter(
-    (w) => !w.text.includes('marked as having no side effects'),
-  );
-  if (warnings.length > 0) {
-    console.error(`size: ${label}: ${warnings.map((w) => w.text).join('; ')}`);
+  if (result.warnings.length > 0) {
+    console.error(`size: ${label}: ${result.warnings.map((w) => w.text).join('; ')}`);
     over++;
     continue;
   }
