@@ -1,7 +1,7 @@
 /**
- * Export of any continuous easing to a CSS `linear()` function within a stated accuracy.
+ * Export of any continuous easing to the CSS `linear()` with the fewest points within a stated
+ * accuracy, by breadth-first search over a certified discretization of the tube |p − f| ≤ accuracy.
  *
- * Algorithm: greedy farthest reach over a certified grid.
  * 1. Grid. Nodes xⱼ start at every 1/1000; a cell [xⱼ, xⱼ₊₁] of width h is halved (up to 24
  *    times, down to 1/(1000·2²⁴)) while its *cell bound*
  *        rⱼ = max(h·|f′(xⱼ₊₁) − f′(xⱼ)|/4, |f(xⱼ₊₁) − f(xⱼ) − h·(f′(xⱼ) + f′(xⱼ₊₁))/2|)
@@ -12,23 +12,33 @@
  *    (k/1000/2ⁱ), so the printed percentages are the grid exactly. Where a finest cell still
  *    fails (an infinite slope, like circIn's at 1), rⱼ falls back to twice the largest chord
  *    deviation at 15 interior samples: an estimate there, not a certificate.
- * 2. Greedy. A vertex need not lie on the curve: from the current vertex (a, ŷₐ), for each end
- *    value f(x_b) + o with o in {0, ±0.35, ±0.7}·accuracy (0 at x = 1, so the end stays exact),
- *    the farthest node b is found by galloping then binary search such that the chord L from
- *    (a, ŷₐ) to (b, ŷ_b) — ŷ the printed, rounded outputs — satisfies on every cell j in [a, b)
- *        max(|f(xⱼ) − L(xⱼ)|, |f(xⱼ₊₁) − L(xⱼ₊₁)|) + rⱼ ≤ accuracy,
- *    and the farthest of those wins (ties to the smallest offset). Since f − L = (f − chordⱼ) +
- *    (chordⱼ − L) and chordⱼ − L is linear on the cell, this bounds |f − L| everywhere on [0, 1]
- *    (exactly for piecewise-quadratic f, with margin 2 for smooth f). An off-curve vertex that
- *    leaves no way on is placed again on the curve, from where the next cell always fits.
- *    Letting vertices leave the curve saves about a fifth of the points over interpolation.
- * 3. Print. Outputs with ⌈log₁₀(10/accuracy)⌉ decimals (rounding ≤ accuracy/20, included in the
- *    check above), a percentage only where the spec's fill-in (evenly spaced runs between known
- *    inputs, 0 and 100 % at the ends) would not give the same input.
- *
- * Greedy farthest reach is not proven minimal (a sub-chord of a good chord need not be good, and
- * the offsets are a fixed menu), but it needs far fewer points than uniform sampling at the same
- * accuracy (see docs/presets.md).
+ * 2. Tube. Node j gets the window [f(xⱼ) − tⱼ, f(xⱼ) + tⱼ], tⱼ = accuracy − σ − max(rⱼ₋₁, rⱼ),
+ *    with σ = accuracy/256 reserved for floating point (step 5). A polyline with its vertices at
+ *    nodes that meets every window is within accuracy − σ of f everywhere on [0, 1]: on cell j
+ *    it is a line L, f − L = (f − chordⱼ) + (chordⱼ − L), |f − chordⱼ| ≤ rⱼ, and the linear
+ *    chordⱼ − L is largest at the cell's ends, where it is ≤ tⱼ, tⱼ₊₁ ≤ accuracy − σ − rⱼ.
+ * 3. Fewest points. The outputs are taken on the print lattice 10⁻ᵈℤ, d = ⌈log₁₀(10/accuracy)⌉
+ *    (each window holds about 15 of them), so the text is the polyline itself: rounding costs
+ *    nothing. The ends are the lattice points nearest f(0) and f(1) (exactly 0 and 1 for every
+ *    preset). On this discretization a `linear()` is a path in a graph: states (node, lattice
+ *    output), an edge from (i, u) to (m, v), i < m, when that segment meets the windows i…m.
+ *    Breadth-first search from the start state reaches the end state first along a path with
+ *    the fewest edges (BFS finds shortest paths in an unweighted graph): the fewest points
+ *    possible on the discretization. A state's edges are one sweep (O'Rourke's stabbing): the
+ *    slopes through (xᵢ, u) meeting windows i+1…m form the interval
+ *    [maxₗ (f(xₗ) − tₗ − u)/(xₗ − xᵢ), minₗ (f(xₗ) + tₗ − u)/(xₗ − xᵢ)], narrowed by one window
+ *    per node until empty; the lattice outputs it covers at xₘ are the edges into node m. Each
+ *    state is expanded once. Keeping every reachable state matters: greedy farthest reach from
+ *    one vertex is not optimal (a vertex short of the farthest can leave a better way on).
+ * 4. Fewest characters. With the inputs fixed, each vertex in turn (its neighbours fixed) takes
+ *    the shortest decimal in its feasible interval; a percentage is printed only where the
+ *    spec's fill-in (evenly spaced runs between known inputs, 0 and 100 % at the ends) would not
+ *    give the same input.
+ * 5. Certificate. Every segment of the text is re-checked at every node it spans, within
+ *    tₗ + σ/2, and with (|yₐ| + |y_b| + |slope|)·2⁻⁴⁹ ≤ σ, so that the rounding of the sweep, of
+ *    Chromium's parsing (outputs are exact lattice decimals, inputs exact decimal percentages,
+ *    each read to the nearest double) and of its interpolation stays below σ/2. With step 2
+ *    the parsed curve is then within accuracy of f everywhere on [0, 1].
  */
 import type { EasingFunction } from '../src/easing/index';
 import { easingDerivative } from '../src/easing/index';
@@ -60,8 +70,6 @@ interface Grid {
 }
 
 const UNIT = BASE * 2 ** DEPTH;
-/** Vertex output offsets tried, in units of accuracy (0 first: ties keep the curve's value). */
-const OFFSETS = [0, -0.7, 0.7, -0.35, 0.35];
 
 function buildGrid(f: EasingFunction, df: EasingFunction, limit: number): Grid {
   const n: number[] = [];
@@ -143,14 +151,119 @@ function percent(k: number): string {
   return s.includes('e') ? decimal(p, DEPTH + 1) : s;
 }
 
+/** Decimals that k/scale needs (scale a power of 10). */
+function digitsOf(k: number, scale: number): number {
+  let d = 0;
+  for (let q = scale; q > 1 && k % q !== 0; q /= 10) d++;
+  return d;
+}
+
+/** The vertices of a shortest path: node indices and lattice outputs (integers over `scale`). */
+export interface Polyline {
+  readonly nodes: number[];
+  readonly steps: number[];
+}
+
 /**
- * The shortest CSS `linear()` text (by the greedy algorithm above) whose piecewise-linear curve
- * stays within `accuracy` of `easing` everywhere on [0, 1], overshoot included; `undefined` when
- * more than `maxPoints` points are needed or no polyline on the grid certifies (a discontinuous
- * or non-finite easing, or an accuracy finer than the grid can certify).
+ * The fewest-point polyline through the windows [lo[j], hi[j]] at the inputs x[j] (increasing),
+ * vertices at nodes, outputs on the lattice ℤ/scale, from the lowest lattice output at node 0 to
+ * the first one reached at the last node (step 3 above); `undefined` when there is none. Each
+ * layer of the search is expanded in order of `cost[node]` plus the output's decimals, so that
+ * among the shortest paths the search prefers short text (a tie-break, not an optimum).
+ * Exported for the optimality test; not part of the presets entry.
+ */
+export function shortestPolyline(
+  x: readonly number[],
+  lo: readonly number[],
+  hi: readonly number[],
+  scale: number,
+  cost: readonly number[] = [],
+): Polyline | undefined {
+  const n = x.length;
+  const first = new Float64Array(n);
+  const base = new Int32Array(n + 1);
+  for (let j = 0; j < n; j++) {
+    const l = lo[j] as number;
+    const h = hi[j] as number;
+    let a = Math.ceil(l * scale) - 1;
+    while (a / scale < l) a++;
+    let b = Math.floor(h * scale) + 1;
+    while (b / scale > h) b--;
+    if (!(b >= a)) return undefined;
+    first[j] = a;
+    base[j + 1] = (base[j] as number) + b - a + 1;
+  }
+  const total = base[n] as number;
+  const prev = new Int32Array(total).fill(-1);
+  const node = new Int32Array(total);
+  const left = new Int32Array(n);
+  for (let j = 0; j < n; j++) {
+    node.fill(j, base[j], base[j + 1]);
+    left[j] = (base[j + 1] as number) - (base[j] as number);
+  }
+  const queue = new Int32Array(total);
+  const price = new Float64Array(total);
+  prev[0] = 0;
+  let head = 0;
+  let tail = 1;
+  let layer = 1;
+  let found = n === 1 ? 0 : -1;
+  while (head < tail && found < 0) {
+    if (head === layer) {
+      // A layer is complete: expand the next one cheapest first, so ties go to shorter text.
+      queue.subarray(head, tail).sort((a, b) => (price[a] as number) - (price[b] as number));
+      layer = tail;
+    }
+    const s = queue[head++] as number;
+    const i = node[s] as number;
+    const xi = x[i] as number;
+    const u = ((first[i] as number) + s - (base[i] as number)) / scale;
+    let low = Number.NEGATIVE_INFINITY;
+    let high = Number.POSITIVE_INFINITY;
+    for (let m = i + 1; m < n && found < 0; m++) {
+      const d = (x[m] as number) - xi;
+      low = Math.max(low, ((lo[m] as number) - u) / d);
+      high = Math.min(high, ((hi[m] as number) - u) / d);
+      if (!(low <= high)) break;
+      if (left[m] === 0) continue;
+      const f0 = first[m] as number;
+      const b0 = (base[m] as number) - f0;
+      const k1 = Math.min((base[m + 1] as number) - 1, b0 + Math.floor((u + high * d) * scale));
+      for (let t = Math.max(b0 + f0, b0 + Math.ceil((u + low * d) * scale)); t <= k1; t++) {
+        if (prev[t] >= 0) continue;
+        prev[t] = s;
+        price[t] = (cost[m] ?? 0) + digitsOf(t - b0, scale);
+        queue[tail++] = t;
+        left[m]--;
+        if (m === n - 1) {
+          found = t;
+          break;
+        }
+      }
+    }
+  }
+  if (found < 0) return undefined;
+  const nodes: number[] = [];
+  const steps: number[] = [];
+  for (let s = found; ; s = prev[s] as number) {
+    const j = node[s] as number;
+    nodes.unshift(j);
+    steps.unshift((first[j] as number) + s - (base[j] as number));
+    if (s === 0) break;
+  }
+  return { nodes, steps };
+}
+
+/**
+ * The CSS `linear()` text with the fewest points (on the discretization described above) whose
+ * piecewise-linear curve, as Chromium parses and evaluates it, stays within `accuracy` of
+ * `easing` everywhere on [0, 1], overshoot included; `undefined` when more than `maxPoints`
+ * points are needed or the tube does not certify (a discontinuous or non-finite easing, or an
+ * accuracy finer than the grid can certify).
  *
  * Uses the easing's exact registered derivative (every casteljau easing and preset has one), or a
- * central difference. Cost: about 1000–5000 easing evaluations plus the greedy scan.
+ * central difference. Cost: about 1000–5000 easing evaluations plus the search, which expands
+ * about 15 states per node.
  * @example toLinear(bounceOut) // 'linear(0, 0.0119, …, 1)'
  * @throws {TypeError} if `easing` is not a function. {RangeError} if `accuracy` is not a finite
  * number > 0 or `maxPoints` is not an integer ≥ 2.
@@ -166,85 +279,83 @@ export function toLinear(
   ) {
     rangeError('toLinear', 'maxPoints', 'an integer ≥ 2', maxPoints);
   }
-  const g = buildGrid(easing, easingDerivative(easing), accuracy / 4);
+  const { n: num, x, y, r } = buildGrid(easing, easingDerivative(easing), accuracy / 4);
+  const sigma = accuracy / 256;
   const digits = Math.max(0, Math.ceil(Math.log10(10 / accuracy)));
-  const round = (v: number) => Number(decimal(v, digits));
-  const last = g.x.length - 1;
+  const scale = 10 ** digits;
+  const last = x.length - 1;
+  const tol = x.map((_, j) => accuracy - sigma - Math.max(r[j - 1] ?? 0, r[j] ?? 0));
+  const lo = y.map((v, j) => v - (tol[j] as number));
+  const hi = y.map((v, j) => v + (tol[j] as number));
+  if (!tol.every((t) => t >= 0)) return undefined;
+  for (const j of [0, last]) {
+    const end = Math.round((y[j] as number) * scale) / scale;
+    if (!(Math.abs(end - (y[j] as number)) <= (tol[j] as number))) return undefined;
+    lo[j] = hi[j] = end;
+  }
+  const path = shortestPolyline(
+    x,
+    lo,
+    hi,
+    scale,
+    num.map((k) => percent(k).length),
+  );
+  if (path === undefined || path.nodes.length > maxPoints) return undefined;
+  const { nodes } = path;
+  const values = path.steps.map((k) => k / scale);
 
-  // Does the chord from (node a, value ya) to (node b, value yb) certify?
-  const fits = (a: number, ya: number, b: number, yb: number): boolean => {
-    const xa = g.x[a];
-    const slope = (yb - ya) / (g.x[b] - xa);
-    let prev = Math.abs(g.y[a] - ya);
-    for (let j = a; j < b; j++) {
-      const next = Math.abs(g.y[j + 1] - (ya + slope * (g.x[j + 1] - xa)));
-      if (!(Math.max(prev, next) + g.r[j] <= accuracy)) return false;
-      prev = next;
+  // Does the segment (node a, ya)–(node b, yb) pass step 5's check?
+  const ok = (a: number, ya: number, b: number, yb: number): boolean => {
+    const xa = x[a] as number;
+    const w = (x[b] as number) - xa;
+    const dy = yb - ya;
+    if (!((Math.abs(ya) + Math.abs(yb) + Math.abs(dy / w)) * 2 ** -49 <= sigma)) return false;
+    for (let l = a; l <= b; l++) {
+      const e = ya + (((x[l] as number) - xa) / w) * dy - (y[l] as number);
+      if (!(Math.abs(e) <= (tol[l] as number) + sigma / 2)) return false;
     }
     return true;
   };
-  // The farthest node reachable from (a, ya) with the end value f(b) + offset (galloping, then
-  // binary search); a if not even the next node is.
-  const reach = (a: number, ya: number, offset: number): number => {
-    const end = (b: number) => round(g.y[b] + (b === last ? 0 : offset));
-    if (!fits(a, ya, a + 1, end(a + 1))) return a;
-    let good = a + 1;
-    let step = 1;
-    let bad = -1;
-    while (bad < 0) {
-      const b = Math.min(a + step * 2, last);
-      if (b === good) break;
-      if (fits(a, ya, b, end(b))) good = b;
-      else bad = b;
-      step *= 2;
-    }
-    while (bad > good + 1) {
-      const mid = (good + bad) >> 1;
-      if (fits(a, ya, mid, end(mid))) good = mid;
-      else bad = mid;
-    }
-    return good;
-  };
-
-  const vertices = [0];
-  const values = [round(g.y[0])];
-  // Greedy: from the last vertex, the offset whose chord reaches farthest. If a vertex placed off
-  // the curve leaves no way on, it is placed again on the curve (offset 0), from where the next
-  // cell always fits if the easing certifies at all.
-  let retry = false;
-  while (vertices[vertices.length - 1] < last) {
-    const a = vertices[vertices.length - 1];
-    const ya = values[values.length - 1];
-    let bestB = a;
-    let bestY = Number.NaN;
-    for (const offset of retry ? [0] : OFFSETS) {
-      const b = reach(a, ya, offset * accuracy);
-      if (b > bestB) {
-        bestB = b;
-        bestY = round(g.y[b] + (b === last ? 0 : offset * accuracy));
+  // Step 4: each inner vertex's feasible interval from the windows its two segments span.
+  for (let i = 1; i < nodes.length - 1; i++) {
+    const c = nodes[i] as number;
+    const xc = x[c] as number;
+    let vlo = lo[c] as number;
+    let vhi = hi[c] as number;
+    for (const o of [i - 1, i + 1]) {
+      const p = nodes[o] as number;
+      const yo = values[o] as number;
+      const xo = x[p] as number;
+      for (let l = Math.min(p, c) + 1; l < Math.max(p, c); l++) {
+        const w = ((x[l] as number) - xo) / (xc - xo);
+        vlo = Math.max(vlo, yo + ((lo[l] as number) - yo) / w);
+        vhi = Math.min(vhi, yo + ((hi[l] as number) - yo) / w);
       }
     }
-    retry = false;
-    if (bestB === a) {
-      const placed = vertices.length - 1;
-      if (placed === 0 || values[placed] === round(g.y[a])) return undefined;
-      vertices.pop();
-      values.pop();
-      retry = true;
-      continue;
+    for (let e = 0; e < digits; e++) {
+      const v = Math.ceil(vlo * 10 ** e) / 10 ** e;
+      if (v > vhi) continue;
+      const a = nodes[i - 1] as number;
+      const b = nodes[i + 1] as number;
+      if (ok(a, values[i - 1] as number, c, v) && ok(c, v, b, values[i + 1] as number)) {
+        values[i] = v;
+      }
+      break;
     }
-    vertices.push(bestB);
-    values.push(bestY);
-    if (vertices.length > maxPoints) return undefined;
+  }
+  for (let i = 1; i < nodes.length; i++) {
+    const a = nodes[i - 1] as number;
+    const b = nodes[i] as number;
+    if (!ok(a, values[i - 1] as number, b, values[i] as number)) return undefined;
   }
 
-  const parts = vertices.map((v, i) => {
-    const out = decimal(values[i], digits);
-    const prev = vertices[i - 1];
-    const next = vertices[i + 1];
+  const parts = nodes.map((v, i) => {
+    const out = decimal(values[i] as number, digits);
+    const prev = nodes[i - 1];
+    const next = nodes[i + 1];
     if (prev === undefined || next === undefined) return out; // 0 % and 100 % are the defaults
-    const k = g.n[v];
-    if (k - g.n[prev] === g.n[next] - k) return out; // the fill-in spaces it evenly
+    const k = num[v] as number;
+    if (k - (num[prev] as number) === (num[next] as number) - k) return out; // evenly spaced
     return `${out} ${percent(k)}%`;
   });
   return `linear(${parts.join(', ')})`;
