@@ -24,21 +24,24 @@ export interface ElasticOptions {
   readonly period?: number;
 }
 
-function curves(a: number, p: number): [EasingFunction, EasingFunction] {
+/** The "in" curve for amplitude a and period p; s is the phase that makes it 1 at x = 1. */
+function curve(a: number, p: number): EasingFunction {
   const w = TAU / p;
   const s = Math.asin(1 / a) / w;
-  return [
-    // x = 1 is pinned (a·sin(asin(1/a)) can be 1 ± 1 ulp); `+ 0` turns the −0 at x = 0 into 0.
-    (x) =>
-      x === 1
-        ? 1
-        : (a * (2 ** (10 * (x - 1)) - FLOOR) * Math.sin((s + 1 - x) * w)) / (1 - FLOOR) + 0,
-    (x) => {
-      const g = 2 ** (10 * (x - 1));
-      const phase = (s + 1 - x) * w;
-      return (a * (RATE * g * Math.sin(phase) - w * (g - FLOOR) * Math.cos(phase))) / (1 - FLOOR);
-    },
-  ];
+  // x = 1 is pinned (a·sin(asin(1/a)) can be 1 ± 1 ulp); `+ 0` turns the −0 at x = 0 into 0.
+  return (x) =>
+    x === 1 ? 1 : (a * (2 ** (10 * (x - 1)) - FLOOR) * Math.sin((s + 1 - x) * w)) / (1 - FLOOR) + 0;
+}
+
+/** Its exact derivative: a·(ln 2¹⁰·g·sin φ − w·(g − 2⁻¹⁰)·cos φ)/(1 − 2⁻¹⁰), g = 2^(10(x−1)). */
+function slope(a: number, p: number): EasingFunction {
+  const w = TAU / p;
+  const s = Math.asin(1 / a) / w;
+  return (x) => {
+    const g = 2 ** (10 * (x - 1));
+    const phase = (s + 1 - x) * w;
+    return (a * (RATE * g * Math.sin(phase) - w * (g - FLOOR) * Math.cos(phase))) / (1 - FLOOR);
+  };
 }
 
 /**
@@ -55,17 +58,18 @@ export function elastic(
   assertFinite('elastic', 'amplitude', amplitude);
   if (!(amplitude >= 1)) rangeError('elastic', 'amplitude', 'a finite number ≥ 1', amplitude);
   assertPositive('elastic', 'period', period);
-  const [f, df] = curves(amplitude, period);
-  return shape('elastic', f, df, variant);
+  return shape('elastic', curve(amplitude, period), slope(amplitude, period), variant);
 }
 
-const standard = /*#__PURE__*/ curves(1, 0.3);
+// Built from literal arguments, so that a bundler drops whichever of the four is not imported.
+const f = /*#__PURE__*/ curve(1, 0.3);
+const df = /*#__PURE__*/ slope(1, 0.3);
 
 /** Amplitude 1, period 0.3: oscillates with growing swing, then arrives at 1. */
-export const elasticIn = /*#__PURE__*/ shapeIn(standard[0], standard[1]);
+export const elasticIn = /*#__PURE__*/ shapeIn(f, df);
 /** 1 − elasticIn(1 − x): overshoots to 1.37 and rings down. */
-export const elasticOut = /*#__PURE__*/ shapeOut(standard[0], standard[1]);
+export const elasticOut = /*#__PURE__*/ shapeOut(f, df);
 /** elasticIn on the first half, its reflection on the second. */
-export const elasticInOut = /*#__PURE__*/ shapeInOut(standard[0], standard[1]);
+export const elasticInOut = /*#__PURE__*/ shapeInOut(f, df);
 /** elasticOut on the first half, elasticIn on the second. */
-export const elasticOutIn = /*#__PURE__*/ shapeOutIn(standard[0], standard[1]);
+export const elasticOutIn = /*#__PURE__*/ shapeOutIn(f, df);
