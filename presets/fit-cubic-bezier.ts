@@ -44,24 +44,18 @@ function nelderMead(g: (p: Params) => number, p: Params, scale: number, iteratio
   const simplex: { p: Params; v: number }[] = [{ p, v: g(p) }];
   for (let i = 0; i < 4; i++) {
     const q: Params = [...p];
-    q[i] = (q[i] ?? 0) + scale;
+    q[i] += scale;
     simplex.push({ p: q, v: g(q) });
   }
-  const mix = (a: Params, b: Params, t: number): Params => [
-    a[0] + t * (b[0] - a[0]),
-    a[1] + t * (b[1] - a[1]),
-    a[2] + t * (b[2] - a[2]),
-    a[3] + t * (b[3] - a[3]),
-  ];
+  const mix = (a: Params, b: Params, t: number) => a.map((v, j) => v + t * (b[j] - v)) as Params;
   for (let k = 0; k < iterations; k++) {
     simplex.sort((a, b) => a.v - b.v);
     const best = simplex[0];
     const worst = simplex[4];
     const second = simplex[3];
-    if (!best || !worst || !second) break;
     if (worst.v - best.v <= 1e-12 * (1 + best.v)) break;
     const c: Params = [0, 0, 0, 0];
-    for (let i = 0; i < 4; i++) for (let j = 0; j < 4; j++) c[j] += (simplex[i]?.p[j] ?? 0) / 4;
+    for (let i = 0; i < 4; i++) for (let j = 0; j < 4; j++) c[j] += simplex[i].p[j] / 4;
     const r = mix(c, worst.p, -1);
     const vr = g(r);
     if (vr < best.v) {
@@ -76,17 +70,14 @@ function nelderMead(g: (p: Params) => number, p: Params, scale: number, iteratio
       if (vc < worst.v) simplex[4] = { p: ct, v: vc };
       else {
         for (let i = 1; i < 5; i++) {
-          const s = simplex[i];
-          if (s) {
-            const q = mix(best.p, s.p, 0.5);
-            simplex[i] = { p: q, v: g(q) };
-          }
+          const q = mix(best.p, simplex[i].p, 0.5);
+          simplex[i] = { p: q, v: g(q) };
         }
       }
     }
   }
   simplex.sort((a, b) => a.v - b.v);
-  return simplex[0] ?? { p, v: g(p) };
+  return simplex[0];
 }
 
 const round3 = (v: number) => Math.round(v * 1000) / 1000 + 0;
@@ -137,7 +128,7 @@ export function fitCubicBezier(
     const c = curve(p);
     let worst = 0;
     for (let i = 0; i < xs.length; i++) {
-      const e = Math.abs(c(xs[i] ?? 0) - (ys[i] ?? 0));
+      const e = Math.abs(c(xs[i]) - ys[i]);
       if (!(e <= worst)) worst = e;
     }
     return Number.isNaN(worst) ? Number.POSITIVE_INFINITY : worst;
@@ -160,7 +151,6 @@ export function fitCubicBezier(
     .map((r) => nelderMead(objective, r.p, 0.02, 600))
     .sort((a, b) => a.v - b.v);
   const best = tried[0];
-  if (!best) return undefined;
   const [x1, y1, x2, y2] = [toX(best.p[0]), best.p[1], toX(best.p[2]), best.p[3]].map(
     round3,
   ) as Params;
