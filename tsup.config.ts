@@ -81,4 +81,9 @@ export default defineConfig({
   splitting: false,
   treeshake: false,
   esbuildPlugins: [separateModules],
+  esbuildOptions(options, { format }) {
+    // CommonJS has no import.meta; src/cli.ts reads `import.meta.url` to know whether it is the
+    // program being run and treats undefined as "no" (the bin runs the ESM build).
+    if (format === 'cjs') options.define = { ...options.define, 'import.meta.url': 'undefined' };
+  },
 });

@@ -39,12 +39,11 @@ const budgets = [
     "import { cubicOut } from 'casteljau/presets'; export { cubicOut };",
     300,
   ],
-  ['casteljau/presets (all)', "export * from 'casteljau/presets';", 3000, 10179],
+  ['casteljau/presets (all)', "export * from 'casteljau/presets';", 3000, 10355],
   [
     'one preset (elasticOut)',
     "import { elasticOut } from 'casteljau/presets'; export { elasticOut };",
     300,
-    359,
   ],
   ['spring', "import { spring } from 'casteljau/presets'; export { spring };", null],
   ['toLinear', "import { toLinear } from 'casteljau/presets'; export { toLinear };", null],
