@@ -45,6 +45,11 @@ const budgets = [
     "import { elasticOut } from 'casteljau/presets'; export { elasticOut };",
     300,
   ],
+  [
+    'one preset (elasticOutIn)',
+    "import { elasticOutIn } from 'casteljau/presets'; export { elasticOutIn };",
+    300,
+  ],
   ['spring', "import { spring } from 'casteljau/presets'; export { spring };", null],
   ['toLinear', "import { toLinear } from 'casteljau/presets'; export { toLinear };", null],
   ['casteljau/bezier (all)', "export * from 'casteljau/bezier';", null],
