@@ -15,7 +15,7 @@
 import { asciiLower, type Token } from './css-tokens';
 
 /** Exponents of the base types: length, angle, time, frequency, resolution, percentage. */
-export type CssType = readonly [number, number, number, number, number, number];
+export type CssType = readonly number[];
 
 /** A typed intermediate value; `font` is true when it depends on the font size (em, rem). */
 export interface Typed {
@@ -24,9 +24,12 @@ export interface Typed {
   readonly font: boolean;
 }
 
-export const NUMBER: CssType = [0, 0, 0, 0, 0, 0];
-export const PERCENT: CssType = [0, 0, 0, 0, 0, 1];
-const ANGLE: CssType = [0, 1, 0, 0, 0, 0];
+const BASE_TYPES = ['length', 'angle', 'time', 'frequency', 'resolution', 'percentage'];
+/** The type with exponent 1 on base type k (the number type for k = −1). */
+const baseType = (k: number): CssType => BASE_TYPES.map((_, j) => (j === k ? 1 : 0));
+export const NUMBER = /*#__PURE__*/ baseType(-1);
+export const PERCENT = /*#__PURE__*/ baseType(5);
+const ANGLE = /*#__PURE__*/ baseType(1);
 const MAX_DEPTH = 100;
 
 /** CSS pixels per centimetre; mm, Q and dpcm derive from it the way Blink's constants do. */
@@ -35,35 +38,30 @@ const PX_PER_CM = 96 / 2.54;
 const DEG_PER_RAD = 180 / Math.PI;
 const RAD_PER_DEG = Math.PI / 180;
 
-/** Canonical factor and base type of each supported unit (canonical: px, deg, s, Hz, dppx). */
-const UNITS = /*#__PURE__*/ unitTable();
-function unitTable(): Map<string, readonly [number, number]> {
-  return new Map<string, readonly [number, number]>(
-    Object.entries({
-      px: [1, 0],
-      cm: [PX_PER_CM, 0],
-      mm: [PX_PER_CM / 10, 0],
-      q: [PX_PER_CM / 40, 0],
-      in: [96, 0],
-      pt: [96 / 72, 0],
-      pc: [16, 0],
-      em: [16, 0],
-      rem: [16, 0],
-      deg: [1, 1],
-      grad: [0.9, 1],
-      rad: [DEG_PER_RAD, 1],
-      turn: [360, 1],
-      s: [1, 2],
-      ms: [0.001, 2],
-      hz: [1, 3],
-      khz: [1000, 3],
-      dppx: [1, 4],
-      x: [1, 4],
-      dpi: [1 / 96, 4],
-      dpcm: [1 / PX_PER_CM, 4],
-    }),
-  );
-}
+/**
+ * Factor to the canonical unit (px, deg, s, Hz, dppx) and base type of each supported unit, from
+ * one table per base type (own keys only, so `constructor` is no unit).
+ */
+const UNITS = /*#__PURE__*/ new Map<string, readonly [number, number]>(
+  /*#__PURE__*/ [
+    {
+      px: 1,
+      cm: PX_PER_CM,
+      mm: PX_PER_CM / 10,
+      q: PX_PER_CM / 40,
+      in: 96,
+      pt: 96 / 72,
+      pc: 16,
+      em: 16,
+      rem: 16,
+    },
+    { deg: 1, grad: 0.9, rad: DEG_PER_RAD, turn: 360 },
+    { s: 1, ms: 0.001 },
+    { hz: 1, khz: 1000 },
+    { dppx: 1, x: 1, dpi: 1 / 96, dpcm: 1 / PX_PER_CM },
+  ].flatMap((units, base) => Object.entries(units).map(([unit, f]) => [unit, [f, base]] as const)),
+);
+const DOCUMENT_UNITS = /^(r?(ex|ch|cap|ic|lh)|[sld]?(vw|vh|vi|vb|vmin|vmax)|cq(w|h|i|b|min|max))$/;
 /** The math constants (CSS Values 4 §10.7.1), matched ASCII case-insensitively. */
 const CONSTANTS = /*#__PURE__*/ new Map<string, number>([
   ['e', Math.E],
@@ -71,33 +69,6 @@ const CONSTANTS = /*#__PURE__*/ new Map<string, number>([
   ['infinity', Number.POSITIVE_INFINITY],
   ['-infinity', Number.NEGATIVE_INFINITY],
   ['nan', Number.NaN],
-]);
-const DOCUMENT_UNITS = /^(r?(ex|ch|cap|ic|lh)|[sld]?(vw|vh|vi|vb|vmin|vmax)|cq(w|h|i|b|min|max))$/;
-
-export const MATH_FUNCTIONS = new Set([
-  'calc',
-  '-webkit-calc',
-  'min',
-  'max',
-  'clamp',
-  'round',
-  'mod',
-  'rem',
-  'sin',
-  'cos',
-  'tan',
-  'asin',
-  'acos',
-  'atan',
-  'atan2',
-  'pow',
-  'sqrt',
-  'hypot',
-  'log',
-  'exp',
-  'abs',
-  'sign',
-  'progress',
 ]);
 
 /** Reads tokens for the parser: position, failure with the offending offset. */
@@ -124,65 +95,14 @@ export function close(c: Cursor, what: string): void {
   else if (t.type !== 'eof') c.fail(`expected "," or ")" in ${what}`, t.start);
 }
 
-const sameType = (a: CssType, b: CssType): boolean => a.every((e, k) => e === b[k]);
+const sameType = (a: CssType, b: CssType): boolean => `${a}` === `${b}`;
 
+/** `a number`, `a length`, `a length^2·time^-1`, … for error messages. */
 function describeType(t: CssType): string {
-  if (sameType(t, NUMBER)) return 'a number';
-  if (sameType(t, PERCENT)) return 'a percentage';
-  const names = ['length', 'angle', 'time', 'frequency', 'resolution', 'percentage'];
-  return `a ${t
-    .map((e, k) => (e === 0 ? '' : e === 1 ? names[k] : `${names[k]}^${e}`))
-    .filter(Boolean)
-    .join('·')}`;
-}
-
-function leaf(c: Cursor): Typed {
-  skipWhitespace(c);
-  const t = peek(c);
-  switch (t.type) {
-    case 'number':
-      c.i++;
-      return { value: t.value, type: NUMBER, font: false };
-    case 'percentage':
-      c.i++;
-      return { value: t.value, type: PERCENT, font: false };
-    case 'dimension': {
-      const unit = UNITS.get(t.unit);
-      if (unit === undefined) {
-        if (DOCUMENT_UNITS.test(t.unit)) {
-          c.fail(`the unit "${t.unit}" depends on the page's fonts or viewport`, t.start);
-        }
-        c.fail(`unknown unit "${t.unit}"`, t.start);
-      }
-      const type = NUMBER.map((_, k) => (k === unit[1] ? 1 : 0)) as unknown as CssType;
-      c.i++;
-      return { value: t.value * unit[0], type, font: t.unit === 'em' || t.unit === 'rem' };
-    }
-    case 'ident': {
-      const value = CONSTANTS.get(asciiLower(t.value));
-      if (value === undefined) c.fail(`unexpected "${t.value}" in a math expression`, t.start);
-      c.i++;
-      return { value, type: NUMBER, font: false };
-    }
-    case '(': {
-      c.i++;
-      enter(c, t.start);
-      const inner = sum(c);
-      close(c, 'parentheses');
-      c.depth--;
-      return inner;
-    }
-    case 'function': {
-      c.i++;
-      return mathFunction(c, t.value, t.start);
-    }
-    default:
-      return c.fail('expected a value in a math expression', t.start);
-  }
-}
-
-function enter(c: Cursor, at: number): void {
-  if (++c.depth > MAX_DEPTH) c.fail(`math expressions nest deeper than ${MAX_DEPTH}`, at);
+  const parts = t.flatMap((e, k) =>
+    e === 0 ? [] : [e === 1 ? BASE_TYPES[k] : `${BASE_TYPES[k]}^${e}`],
+  );
+  return `a ${parts.join('·') || 'number'}`;
 }
 
 /**
@@ -190,133 +110,137 @@ function enter(c: Cursor, at: number): void {
  * resolves it with the percentage counted as a length of the same raw value
  * (`calc(53% / 1px)` is the number 53, `calc(50% * 1px / 1px)` stays 50%).
  */
-function percentAsLength(t: CssType): CssType {
-  return [t[0] + t[5], t[1], t[2], t[3], t[4], 0];
+const percentAsLength = (t: CssType): CssType => [
+  (t[0] as number) + (t[5] as number),
+  ...t.slice(1, 5),
+  0,
+];
+
+/** Whether a result has `type`, directly or once the percent hint applies. */
+export const isType = (t: Typed, type: CssType): boolean =>
+  sameType(t.type, type) || sameType(percentAsLength(t.type), type);
+
+/**
+ * The math functions other than calc(): how many arguments, which argument types, the result
+ * type, the arithmetic. Every function needs all its arguments of one type; `number` also needs
+ * that type to be the number type, `trig` a number (radians) or an angle (degrees), converted to
+ * degrees before `value` sees it. The result has the arguments' type unless `result` says
+ * otherwise.
+ */
+interface MathFunction {
+  readonly args: readonly [min: number, max: number];
+  readonly input?: 'number' | 'trig';
+  readonly result?: CssType;
+  readonly value: (v: readonly number[]) => number;
 }
 
-/** Equal types, or equal once the percent hint applies; returns the common type. */
-function unify(a: CssType, b: CssType): CssType | undefined {
-  if (sameType(a, b)) return a;
-  const fa = percentAsLength(a);
-  return sameType(fa, percentAsLength(b)) ? fa : undefined;
-}
+const all = [1, Number.POSITIVE_INFINITY] as const;
+const one = [1, 1] as const;
+const two = [2, 2] as const;
+const a0 = (v: readonly number[]): number => v[0] as number;
+const a1 = (v: readonly number[]): number => v[1] as number;
+/** A left fold of a two-argument Math function (Math.hypot(h, x) pairwise, as Blink does). */
+const fold =
+  (f: (a: number, b: number) => number, start?: number) =>
+  (v: readonly number[]): number =>
+    start === undefined ? v.reduce((a, b) => f(a, b)) : v.reduce((a, b) => f(a, b), start);
 
-function product(c: Cursor): Typed {
-  let left = leaf(c);
-  for (;;) {
-    const save = c.i;
-    skipWhitespace(c);
-    const t = peek(c);
-    if (t.type !== 'delim' || (t.value !== '*' && t.value !== '/')) {
-      c.i = save;
-      return left;
-    }
-    c.i++;
-    const right = leaf(c);
-    const type = left.type.map((e, k) =>
-      t.value === '*' ? e + (right.type[k] as number) : e - (right.type[k] as number),
-    ) as unknown as CssType;
-    const value = t.value === '*' ? left.value * right.value : left.value / right.value;
-    left = { value, type, font: left.font || right.font };
-  }
-}
+const FUNCTIONS = /*#__PURE__*/ new Map<string, MathFunction>(
+  /*#__PURE__*/ Object.entries({
+    min: { args: all, value: fold(Math.min) },
+    max: { args: all, value: fold(Math.max) },
+    hypot: { args: all, value: fold(Math.hypot, 0) },
+    clamp: { args: [3, 3], value: (v) => Math.max(a0(v), Math.min(a1(v), v[2] as number)) },
+    round: { args: [1, 2], value: (v) => round(v[0] as number, a1(v), v[2] as number) },
+    mod: { args: two, value: (v) => mod(a0(v), a1(v)) },
+    rem: {
+      args: two,
+      value: (v) => (Number.isFinite(a0(v)) && a1(v) !== 0 ? a0(v) % a1(v) : Number.NaN),
+    },
+    abs: { args: one, value: (v) => Math.abs(a0(v)) },
+    sign: { args: one, result: NUMBER, value: (v) => Math.sign(a0(v)) },
+    progress: {
+      args: [3, 3],
+      result: NUMBER,
+      value: (v) => Math.max(0, Math.min(1, (a0(v) - a1(v)) / ((v[2] as number) - a1(v)))),
+    },
+    atan2: { args: two, result: ANGLE, value: (v) => Math.atan2(a0(v), a1(v)) * DEG_PER_RAD },
+    sin: { args: one, input: 'trig', result: NUMBER, value: (v) => sinCosDegrees(a0(v))[0] },
+    cos: { args: one, input: 'trig', result: NUMBER, value: (v) => sinCosDegrees(a0(v))[1] },
+    tan: { args: one, input: 'trig', result: NUMBER, value: (v) => tanDegrees(a0(v)) },
+    asin: {
+      args: one,
+      input: 'number',
+      result: ANGLE,
+      value: (v) => Math.asin(a0(v)) * DEG_PER_RAD,
+    },
+    acos: {
+      args: one,
+      input: 'number',
+      result: ANGLE,
+      value: (v) => Math.acos(a0(v)) * DEG_PER_RAD,
+    },
+    atan: {
+      args: one,
+      input: 'number',
+      result: ANGLE,
+      value: (v) => Math.atan(a0(v)) * DEG_PER_RAD,
+    },
+    pow: { args: two, input: 'number', value: (v) => a0(v) ** a1(v) },
+    sqrt: { args: one, input: 'number', value: (v) => Math.sqrt(a0(v)) },
+    exp: { args: one, input: 'number', value: (v) => Math.exp(a0(v)) },
+    log: {
+      args: [1, 2],
+      input: 'number',
+      value: (v) => (v.length === 2 ? Math.log(a0(v)) / Math.log(a1(v)) : Math.log(a0(v))),
+    },
+  } satisfies Record<string, MathFunction>),
+);
 
-function sum(c: Cursor): Typed {
-  let left = product(c);
-  for (;;) {
-    const save = c.i;
-    const spaced = peek(c).type === 'whitespace';
-    skipWhitespace(c);
-    const t = peek(c);
-    if (t.type !== 'delim' || (t.value !== '+' && t.value !== '-')) {
-      c.i = save;
-      return left;
-    }
-    if (!spaced || c.tokens[c.i + 1]?.type !== 'whitespace') {
-      c.fail(`"${t.value}" needs whitespace on both sides in a math expression`, t.start);
-    }
-    c.i++;
-    const rightStart = peek(c).start;
-    const right = product(c);
-    const type = unify(left.type, right.type);
-    if (type === undefined) {
-      c.fail(`cannot add ${describeType(left.type)} and ${describeType(right.type)}`, rightStart);
-    }
-    const value = t.value === '+' ? left.value + right.value : left.value - right.value;
-    left = { value, type, font: left.font || right.font };
-  }
-}
+/** Keywords a function takes in place of an argument: round's strategy, clamp's `none`. */
+const KEYWORDS: Record<string, readonly string[]> = {
+  round: ['nearest', 'up', 'down', 'to-zero'],
+  clamp: ['none'],
+};
+/** The rounding strategies of round(), by the code `round` takes. */
+const STRATEGIES = ['nearest', 'up', 'down', 'to-zero'];
 
-/** Comma-separated arguments, each a calc sum (or one of `idents`, returned as a string). */
-function args(c: Cursor, name: string, idents: readonly string[] = []): (Typed | string)[] {
-  const out: (Typed | string)[] = [];
-  for (;;) {
-    skipWhitespace(c);
-    const t = peek(c);
-    if (t.type === 'ident' && idents.includes(asciiLower(t.value))) {
-      c.i++;
-      out.push(asciiLower(t.value));
-    } else out.push(sum(c));
-    skipWhitespace(c);
-    if (peek(c).type !== ',') break;
-    c.i++;
-  }
-  close(c, `${name}()`);
-  return out;
-}
+/** Whether `name` (as written) names a math function. */
+export const isMathFunction = (name: string): boolean => {
+  const n = asciiLower(name);
+  return n === 'calc' || n === '-webkit-calc' || FUNCTIONS.has(n);
+};
 
-function typedArgs(
-  c: Cursor,
-  name: string,
-  list: readonly (Typed | string)[],
-  counts: readonly number[],
-  at: number,
-): Typed[] {
-  if (!counts.includes(list.length) && !(counts[0] === -1 && list.length >= 1)) {
-    c.fail(`wrong number of arguments to ${name}()`, at);
-  }
-  return list.map((a) => {
-    if (typeof a === 'string') c.fail(`unexpected "${a}" in ${name}()`, at);
-    return a;
-  });
-}
-
-function requireSame(c: Cursor, name: string, list: readonly Typed[], at: number): CssType {
-  const first = (list[0] as Typed).type;
-  for (const a of list) {
-    if (!sameType(a.type, first)) c.fail(`the arguments of ${name}() must have one type`, at);
-  }
-  return first;
-}
-
-function requireNumbers(c: Cursor, name: string, list: readonly Typed[], at: number): void {
-  for (const a of list) {
-    if (!sameType(a.type, NUMBER))
-      c.fail(`${name}() takes numbers, got ${describeType(a.type)}`, at);
-  }
-}
-
-const anyFont = (list: readonly Typed[]): boolean => list.some((a) => a.font);
-
-/** CSS `round(strategy, A, B)` (CSS Values 4 §10.7.1), including its infinities and zeros. */
-function round(strategy: string, a: number, b: number): number {
+/**
+ * CSS `round(strategy, A, B)` (CSS Values 4 §10.7.1), including its infinities and zeros;
+ * `strategy` indexes STRATEGIES.
+ */
+function round(strategy: number, a: number, b: number): number {
   if (b === 0 || Number.isNaN(a) || Number.isNaN(b)) return Number.NaN;
   if (!Number.isFinite(a)) return Number.isFinite(b) ? a : Number.NaN;
   const negative = a < 0 || Object.is(a, -0);
+  const zero = negative ? -0 : 0;
   if (!Number.isFinite(b)) {
-    if (strategy === 'up') return a > 0 ? Number.POSITIVE_INFINITY : negative ? -0 : 0;
-    if (strategy === 'down') return a < 0 ? Number.NEGATIVE_INFINITY : negative ? -0 : 0;
-    return negative ? -0 : 0;
+    if (strategy === 1 && a > 0) return Number.POSITIVE_INFINITY;
+    if (strategy === 2 && a < 0) return Number.NEGATIVE_INFINITY;
+    return zero;
   }
   const step = Math.abs(b);
   const lower = Math.floor(a / step) * step;
   const upper = Math.ceil(a / step) * step;
   if (lower === upper) return a;
-  let result: number;
-  if (strategy === 'up') result = upper;
-  else if (strategy === 'down') result = lower;
-  else if (strategy === 'to-zero') result = Math.abs(lower) < Math.abs(upper) ? lower : upper;
-  else result = a - lower < upper - a ? lower : upper;
+  const result =
+    strategy === 1
+      ? upper
+      : strategy === 2
+        ? lower
+        : strategy === 3
+          ? Math.abs(lower) < Math.abs(upper)
+            ? lower
+            : upper
+          : a - lower < upper - a
+            ? lower
+            : upper;
   return result === 0 && negative ? -0 : result;
 }
 
@@ -339,19 +263,11 @@ function sinCosDegrees(degrees: number): [number, number] {
   }
   const eighths = degrees / 45;
   let octant = Math.trunc(eighths);
-  const h = Math.SQRT2 / 2;
   if (octant === eighths) {
-    const table: [number, number][] = [
-      [0, 1],
-      [h, h],
-      [1, 0],
-      [h, -h],
-      [0, -1],
-      [-h, -h],
-      [-1, 0],
-      [-h, h],
-    ];
-    return table[octant & 7] as [number, number];
+    // sin of k·45° for k = 0…7; cos(k·45°) = sin((k + 2)·45°).
+    const h = Math.SQRT2 / 2;
+    const sines = [0, h, 1, h, 0, -h, -1, -h];
+    return [sines[octant & 7] as number, sines[(octant + 2) & 7] as number];
   }
   if (degrees < 0) octant -= 1;
   let d = degrees - octant * 45;
@@ -374,128 +290,176 @@ function tanDegrees(degrees: number): number {
   return Math.tan((degrees % 180) * RAD_PER_DEG);
 }
 
+function enter(c: Cursor, at: number): void {
+  if (++c.depth > MAX_DEPTH) c.fail(`math expressions nest deeper than ${MAX_DEPTH}`, at);
+}
+
+function leaf(c: Cursor): Typed {
+  skipWhitespace(c);
+  const t = peek(c);
+  c.i++;
+  switch (t.type) {
+    case 'number':
+    case 'percentage':
+      return { value: t.value, type: t.type === 'number' ? NUMBER : PERCENT, font: false };
+    case 'dimension': {
+      const unit = UNITS.get(t.unit);
+      if (unit === undefined) {
+        const page = DOCUMENT_UNITS.test(t.unit);
+        c.fail(
+          page
+            ? `the unit "${t.unit}" depends on the page's fonts or viewport`
+            : `unknown unit "${t.unit}"`,
+          t.start,
+        );
+      }
+      const font = t.unit === 'em' || t.unit === 'rem';
+      return { value: t.value * unit[0], type: baseType(unit[1]), font };
+    }
+    case 'ident': {
+      const value = CONSTANTS.get(asciiLower(t.value));
+      if (value === undefined) c.fail(`unexpected "${t.value}" in a math expression`, t.start);
+      return { value, type: NUMBER, font: false };
+    }
+    case '(': {
+      enter(c, t.start);
+      const inner = sum(c);
+      close(c, 'parentheses');
+      c.depth--;
+      return inner;
+    }
+    case 'function':
+      return mathFunction(c, t.value, t.start);
+    default:
+      return c.fail('expected a value in a math expression', t.start);
+  }
+}
+
+/** The delimiter at the cursor when it is one of the characters of `ops`. */
+function operator(c: Cursor, ops: string): string | undefined {
+  const t = peek(c);
+  return t.type === 'delim' && ops.includes(t.value) ? t.value : undefined;
+}
+
+function product(c: Cursor): Typed {
+  let left = leaf(c);
+  for (;;) {
+    const save = c.i;
+    skipWhitespace(c);
+    const op = operator(c, '*/');
+    if (op === undefined) {
+      c.i = save;
+      return left;
+    }
+    c.i++;
+    const right = leaf(c);
+    const times = op === '*';
+    left = {
+      value: times ? left.value * right.value : left.value / right.value,
+      type: left.type.map((e, k) =>
+        times ? e + (right.type[k] as number) : e - (right.type[k] as number),
+      ),
+      font: left.font || right.font,
+    };
+  }
+}
+
+function sum(c: Cursor): Typed {
+  let left = product(c);
+  for (;;) {
+    const save = c.i;
+    const spaced = peek(c).type === 'whitespace';
+    skipWhitespace(c);
+    const op = operator(c, '+-');
+    if (op === undefined) {
+      c.i = save;
+      return left;
+    }
+    if (!spaced || c.tokens[c.i + 1]?.type !== 'whitespace') {
+      c.fail(`"${op}" needs whitespace on both sides in a math expression`);
+    }
+    c.i++;
+    const rightStart = peek(c).start;
+    const right = product(c);
+    // Equal types, or equal once the percent hint applies.
+    const hinted = percentAsLength(left.type);
+    const type = sameType(left.type, right.type)
+      ? left.type
+      : sameType(hinted, percentAsLength(right.type))
+        ? hinted
+        : c.fail(
+            `cannot add ${describeType(left.type)} and ${describeType(right.type)}`,
+            rightStart,
+          );
+    left = {
+      value: op === '+' ? left.value + right.value : left.value - right.value,
+      type,
+      font: left.font || right.font,
+    };
+  }
+}
+
+/**
+ * A math function whose function token (at `at`) has just been consumed: calc() is one sum; the
+ * others take comma-separated sums (or their keywords), checked against FUNCTIONS.
+ */
 function mathFunction(c: Cursor, rawName: string, at: number): Typed {
   const name = asciiLower(rawName);
-  if (!MATH_FUNCTIONS.has(name)) c.fail(`unsupported function "${rawName}()"`, at);
+  const spec = FUNCTIONS.get(name);
+  const calc = name === 'calc' || name === '-webkit-calc';
+  if (spec === undefined && !calc) c.fail(`unsupported function "${rawName}()"`, at);
   enter(c, at);
   let result: Typed;
-  if (name === 'calc' || name === '-webkit-calc') {
-    skipWhitespace(c);
+  if (spec === undefined) {
     result = sum(c);
     close(c, `${name}()`);
-  } else if (name === 'round') {
-    const list = args(c, name, ['nearest', 'up', 'down', 'to-zero']);
-    const strategy = typeof list[0] === 'string' ? (list.shift() as string) : 'nearest';
-    const [a, b] = typedArgs(c, name, list, [1, 2], at);
-    const aa = a as Typed;
-    if (b === undefined && !sameType(aa.type, NUMBER)) {
-      c.fail('round() needs a step for a value that is not a number', at);
-    }
-    const bb = b ?? { value: 1, type: NUMBER, font: false };
-    requireSame(c, name, [aa, bb], at);
-    result = { value: round(strategy, aa.value, bb.value), type: aa.type, font: anyFont([aa, bb]) };
-  } else if (name === 'clamp') {
-    const list = args(c, name, ['none']);
-    if (list.length !== 3 || typeof list[1] === 'string') c.fail('clamp() takes 3 arguments', at);
-    const typed = list.filter((a): a is Typed => typeof a !== 'string');
-    const type = requireSame(c, name, typed, at);
-    const value = list[1] as Typed;
-    const lo = typeof list[0] === 'string' ? Number.NEGATIVE_INFINITY : list[0]?.value;
-    const hi = typeof list[2] === 'string' ? Number.POSITIVE_INFINITY : list[2]?.value;
-    result = {
-      value: Math.max(lo as number, Math.min(value.value, hi as number)),
-      type,
-      font: anyFont(typed),
-    };
   } else {
-    const list = args(c, name);
-    const counts: Record<string, readonly number[]> = {
-      min: [-1],
-      max: [-1],
-      hypot: [-1],
-      mod: [2],
-      rem: [2],
-      atan2: [2],
-      pow: [2],
-      log: [1, 2],
-      progress: [3],
-    };
-    const typed = typedArgs(c, name, list, counts[name] ?? [1], at);
-    const v = typed.map((a) => a.value);
-    const a0 = v[0] as number;
-    const a1 = v[1] as number;
-    const font = anyFont(typed);
-    const first = (typed[0] as Typed).type;
-    const number = (value: number): Typed => ({ value, type: NUMBER, font });
-    const same = (value: number): Typed => ({
-      value: value,
-      type: requireSame(c, name, typed, at),
-      font,
-    });
-    switch (name) {
-      case 'min':
-        result = same(v.reduce((m, x) => Math.min(m, x)));
-        break;
-      case 'max':
-        result = same(v.reduce((m, x) => Math.max(m, x)));
-        break;
-      case 'hypot':
-        result = same(v.reduce((h, x) => Math.hypot(h, x), 0));
-        break;
-      case 'mod':
-        result = same(mod(a0, a1));
-        break;
-      case 'rem':
-        result = same(Number.isFinite(a0) && a1 !== 0 ? a0 % a1 : Number.NaN);
-        break;
-      case 'abs':
-        result = same(Math.abs(a0));
-        break;
-      case 'sign':
-        result = number(Math.sign(a0));
-        break;
-      case 'progress':
-        requireSame(c, name, typed, at);
-        result = number(Math.max(0, Math.min(1, (a0 - a1) / ((v[2] as number) - a1))));
-        break;
-      case 'atan2':
-        requireSame(c, name, typed, at);
-        result = { value: Math.atan2(a0, a1) * DEG_PER_RAD, type: ANGLE, font };
-        break;
-      case 'sin':
-      case 'cos':
-      case 'tan': {
-        const isAngle = sameType(first, ANGLE);
-        if (!isAngle && !sameType(first, NUMBER))
-          c.fail(`${name}() takes a number or an angle`, at);
-        const degrees = isAngle ? a0 : a0 * DEG_PER_RAD;
-        const [sin, cos] = sinCosDegrees(degrees);
-        result = number(name === 'sin' ? sin : name === 'cos' ? cos : tanDegrees(degrees));
-        break;
-      }
-      case 'asin':
-      case 'acos':
-      case 'atan': {
-        requireNumbers(c, name, typed, at);
-        const r = name === 'asin' ? Math.asin(a0) : name === 'acos' ? Math.acos(a0) : Math.atan(a0);
-        result = { value: r * DEG_PER_RAD, type: ANGLE, font };
-        break;
-      }
-      default: {
-        requireNumbers(c, name, typed, at);
-        const value =
-          name === 'pow'
-            ? a0 ** a1
-            : name === 'sqrt'
-              ? Math.sqrt(a0)
-              : name === 'exp'
-                ? Math.exp(a0)
-                : typed.length === 2
-                  ? Math.log(a0) / Math.log(a1)
-                  : Math.log(a0);
-        result = number(value);
-      }
+    const keywords = KEYWORDS[name] ?? [];
+    const list: (Typed | string)[] = [];
+    for (;;) {
+      skipWhitespace(c);
+      const t = peek(c);
+      const keyword = t.type === 'ident' ? asciiLower(t.value) : '';
+      if (keywords.includes(keyword)) {
+        c.i++;
+        list.push(keyword);
+      } else list.push(sum(c));
+      skipWhitespace(c);
+      if (peek(c).type !== ',') break;
+      c.i++;
     }
+    close(c, `${name}()`);
+    // round(strategy?, A, B?): the strategy becomes the first value, B defaults to the number 1
+    // (so A must be a number without it). clamp(none, V, none): `none` is an open bound.
+    let strategy = 0;
+    if (name === 'round' && typeof list[0] === 'string') {
+      strategy = STRATEGIES.indexOf(list.shift() as string);
+    }
+    const [min, max] = spec.args;
+    if (list.length < min || list.length > max)
+      c.fail(`wrong number of arguments to ${name}()`, at);
+    const middle = list[1];
+    const args = list.map((a, k): Typed => {
+      if (typeof a === 'object') return a;
+      if (a !== 'none' || k === 1 || typeof middle !== 'object') {
+        return c.fail(`unexpected "${a}" in ${name}()`, at);
+      }
+      const value = k === 0 ? Number.NEGATIVE_INFINITY : Number.POSITIVE_INFINITY;
+      return { value, type: middle.type, font: false };
+    });
+    if (name === 'round' && args.length === 1) args.push({ value: 1, type: NUMBER, font: false });
+    const type = (args[0] as Typed).type;
+    const angle = sameType(type, ANGLE);
+    if (!args.every((a) => sameType(a.type, type))) {
+      c.fail(`the arguments of ${name}() must have one type`, at);
+    }
+    if (spec.input && !sameType(type, NUMBER) && !(spec.input === 'trig' && angle)) {
+      const expected = spec.input === 'trig' ? 'a number or an angle' : 'numbers';
+      c.fail(`${name}() takes ${expected}, got ${describeType(type)}`, at);
+    }
+    const v = args.map((a) => (spec.input === 'trig' && !angle ? a.value * DEG_PER_RAD : a.value));
+    if (name === 'round') v.unshift(strategy);
+    result = { value: spec.value(v), type: spec.result ?? type, font: args.some((a) => a.font) };
   }
   c.depth--;
   return result;
@@ -514,7 +478,3 @@ export function mathValue(c: Cursor): Typed {
   const value = Number.isNaN(v) ? 0 : Math.max(-Number.MAX_VALUE, Math.min(Number.MAX_VALUE, v));
   return { value, type: r.type, font: r.font };
 }
-
-/** Whether a result has `type`, directly or once the percent hint applies. */
-export const isType = (t: Typed, type: CssType): boolean =>
-  sameType(t.type, type) || sameType(percentAsLength(t.type), type);

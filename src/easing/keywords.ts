@@ -12,44 +12,37 @@ import type {
   EasingKeyword,
 } from './types';
 
-const one = (): number => 1;
+/** The control points of the four cubic keywords. */
+const CURVES = {
+  ease: [0.25, 0.1, 0.25, 1],
+  'ease-in': [0.42, 0, 1, 1],
+  'ease-out': [0, 0, 0.58, 1],
+  'ease-in-out': [0.42, 0, 0.58, 1],
+} as const;
+type CurveKeyword = keyof typeof CURVES;
+
+function keywordBezier(name: CurveKeyword, options?: CompatOptions): EasingFunction {
+  const [x1, y1, x2, y2] = CURVES[name];
+  return registerEasing(cubicBezier(x1, y1, x2, y2, options), { type: 'keyword', name });
+}
+
+const keywordSteps = (name: EasingKeyword, position: 'start' | 'end'): BeforeFlagEasingFunction =>
+  registerEasing(steps(1, position), { type: 'keyword', name });
 
 /** `linear`: the identity, y = x for every x (derivative 1). Serializes as `linear`. */
 export const linear: EasingFunction = /*#__PURE__*/ registerEasing(
   (x: number) => x,
   { type: 'keyword', name: 'linear' },
-  one,
+  () => 1,
 );
-
-function keywordBezier(
-  name: EasingKeyword,
-  x1: number,
-  y1: number,
-  x2: number,
-  y2: number,
-  options?: CompatOptions,
-): EasingFunction {
-  return registerEasing(cubicBezier(x1, y1, x2, y2, options), { type: 'keyword', name });
-}
-
-function keywordSteps(name: EasingKeyword, position: 'start' | 'end'): BeforeFlagEasingFunction {
-  return registerEasing(steps(1, position), { type: 'keyword', name });
-}
-
 /** `ease` = cubic-bezier(0.25, 0.1, 0.25, 1), with the exact solver. */
-export const ease: EasingFunction = /*#__PURE__*/ keywordBezier('ease', 0.25, 0.1, 0.25, 1);
+export const ease: EasingFunction = /*#__PURE__*/ keywordBezier('ease');
 /** `ease-in` = cubic-bezier(0.42, 0, 1, 1), with the exact solver. */
-export const easeIn: EasingFunction = /*#__PURE__*/ keywordBezier('ease-in', 0.42, 0, 1, 1);
+export const easeIn: EasingFunction = /*#__PURE__*/ keywordBezier('ease-in');
 /** `ease-out` = cubic-bezier(0, 0, 0.58, 1), with the exact solver. */
-export const easeOut: EasingFunction = /*#__PURE__*/ keywordBezier('ease-out', 0, 0, 0.58, 1);
+export const easeOut: EasingFunction = /*#__PURE__*/ keywordBezier('ease-out');
 /** `ease-in-out` = cubic-bezier(0.42, 0, 0.58, 1), with the exact solver. */
-export const easeInOut: EasingFunction = /*#__PURE__*/ keywordBezier(
-  'ease-in-out',
-  0.42,
-  0,
-  0.58,
-  1,
-);
+export const easeInOut: EasingFunction = /*#__PURE__*/ keywordBezier('ease-in-out');
 /** `step-start` = steps(1, start): 1 for x in (0, 1] (0 at 0 with the before flag). */
 export const stepStart: BeforeFlagEasingFunction = /*#__PURE__*/ keywordSteps(
   'step-start',
@@ -57,6 +50,19 @@ export const stepStart: BeforeFlagEasingFunction = /*#__PURE__*/ keywordSteps(
 );
 /** `step-end` = steps(1, end): 0 for x in [0, 1), 1 at 1 (0 at 1 with the before flag). */
 export const stepEnd: BeforeFlagEasingFunction = /*#__PURE__*/ keywordSteps('step-end', 'end');
+
+const KEYWORDS = /*#__PURE__*/ new Map<string, BeforeFlagEasingFunction>([
+  ['linear', linear],
+  ['ease', ease],
+  ['ease-in', easeIn],
+  ['ease-out', easeOut],
+  ['ease-in-out', easeInOut],
+  ['step-start', stepStart],
+  ['step-end', stepEnd],
+]);
+
+/** Whether `name` (already lower-cased) is one of the CSS easing keywords. */
+export const isKeyword = (name: string): name is EasingKeyword => KEYWORDS.has(name);
 
 /**
  * The easing a CSS keyword names, built for `options` (`compat: 'chromium'` gives Chromium's
@@ -67,21 +73,7 @@ export function keywordEasing(
   name: EasingKeyword,
   options?: CompatOptions,
 ): BeforeFlagEasingFunction {
-  const chromium = options?.compat === 'chromium';
-  switch (name) {
-    case 'linear':
-      return linear;
-    case 'ease':
-      return chromium ? keywordBezier(name, 0.25, 0.1, 0.25, 1, options) : ease;
-    case 'ease-in':
-      return chromium ? keywordBezier(name, 0.42, 0, 1, 1, options) : easeIn;
-    case 'ease-out':
-      return chromium ? keywordBezier(name, 0, 0, 0.58, 1, options) : easeOut;
-    case 'ease-in-out':
-      return chromium ? keywordBezier(name, 0.42, 0, 0.58, 1, options) : easeInOut;
-    case 'step-start':
-      return stepStart;
-    case 'step-end':
-      return stepEnd;
-  }
+  return options?.compat === 'chromium' && name in CURVES
+    ? keywordBezier(name as CurveKeyword, options)
+    : (KEYWORDS.get(name) as BeforeFlagEasingFunction);
 }

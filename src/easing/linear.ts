@@ -2,6 +2,7 @@
  * CSS `linear()`: a piecewise-linear easing through a list of stops (CSS Easing 2 §2.2).
  */
 import { assertFinite, rangeError, typeError } from '../internal/assert';
+import { compatMode } from './compat';
 import type { LinearPoint } from './registry';
 import { registerEasing } from './registry';
 import type { CompatOptions, EasingFunction } from './types';
@@ -166,17 +167,6 @@ function build(
   return registerEasing(easing, { type: 'linear-function', points: progress }, slope);
 }
 
-function checkCompat(options: CompatOptions | undefined): 'chromium' | undefined {
-  if (options !== undefined && (typeof options !== 'object' || options === null)) {
-    typeError(FN, 'options', 'an object or undefined', options);
-  }
-  const compat = options?.compat;
-  if (compat !== undefined && compat !== 'chromium') {
-    rangeError(FN, 'options.compat', '"chromium" or undefined', compat);
-  }
-  return compat;
-}
-
 /**
  * A piecewise-linear easing: CSS `linear()` with the stops given as data.
  *
@@ -211,7 +201,7 @@ export function piecewiseLinear(
 ): EasingFunction {
   if (!Array.isArray(stops)) typeError(FN, 'stops', 'an array of stops', stops);
   if (stops.length < 2) rangeError(FN, 'stops', 'an array of at least 2 stops', stops);
-  const compat = checkCompat(options);
+  const compat = compatMode(FN, options);
   const raw: RawStop[] = stops.map((stop, i) => {
     if (typeof stop === 'number') {
       assertFinite(FN, `stops[${i}]`, stop);

@@ -2,36 +2,28 @@
  * Parsing CSS easing text into easing functions, accepting exactly what Chromium accepts as a
  * Web Animations `easing` (`element.animate(…, { easing })`, `effect.updateTiming`).
  */
-import { rangeError, typeError } from '../internal/assert';
+import { typeError } from '../internal/assert';
+import { compatMode } from './compat';
 import {
   type Cursor,
   close,
+  isMathFunction,
   isType,
-  MATH_FUNCTIONS,
   mathValue,
   NUMBER,
   PERCENT,
   peek,
   skipWhitespace,
 } from './css-math';
-import { asciiLower, tokenize } from './css-tokens';
+import { asciiLower, type Token, tokenize } from './css-tokens';
 import { cubicBezier } from './cubic-bezier';
-import { keywordEasing } from './keywords';
+import { isKeyword, keywordEasing } from './keywords';
 import { linearFromPercentStops, type RawStop } from './linear';
 import { STEP_POSITIONS, steps } from './steps';
-import type { BeforeFlagEasingFunction, CompatOptions, EasingKeyword, StepPosition } from './types';
+import type { BeforeFlagEasingFunction, CompatOptions, StepPosition } from './types';
 
 const FN = 'parseEasing';
 const INT_MAX = 2147483647;
-const KEYWORDS: readonly EasingKeyword[] = [
-  'linear',
-  'ease',
-  'ease-in',
-  'ease-out',
-  'ease-in-out',
-  'step-start',
-  'step-end',
-];
 /** Long inputs are quoted up to this many UTF-16 units in error messages. */
 const QUOTE_LIMIT = 200;
 
@@ -51,71 +43,54 @@ function cursor(text: string): Cursor {
   return c;
 }
 
-const isMath = (c: Cursor): boolean => {
-  const t = peek(c);
-  return t.type === 'function' && MATH_FUNCTIONS.has(asciiLower(t.value));
-};
+const isMath = (t: Token): boolean => t.type === 'function' && isMathFunction(t.value);
 
 /**
- * A `<number>` (a number token or a math function of number type), or undefined without
- * consuming anything. `linear()` and `cubic-bezier()` resolve their numbers at parse time in
- * Chromium, so a value that depends on the font size is rejected there.
+ * A `<number>` (a number token or a math function of number type), or with `percent` a
+ * `<percentage>` (as its number, 50 for 50%); undefined without consuming anything.
+ * `linear()` and `cubic-bezier()` resolve their values at parse time in Chromium, so a value that
+ * depends on the font size is rejected there.
  */
-function tryNumber(c: Cursor, where: string): number | undefined {
+function tryValue(c: Cursor, where: string, percent = false): number | undefined {
   skipWhitespace(c);
   const t = peek(c);
-  if (t.type === 'number') {
+  if ((t.type === 'number' && !percent) || (t.type === 'percentage' && percent)) {
     c.i++;
     return t.value;
   }
-  if (!isMath(c)) return undefined;
+  if (!isMath(t)) return undefined;
   const save = c.i;
   const r = mathValue(c);
-  if (!isType(r, NUMBER)) {
+  if (!isType(r, percent ? PERCENT : NUMBER)) {
     c.i = save;
     return undefined;
   }
   if (r.font)
-    c.fail(`${where} cannot use font-relative units (Chromium resolves it at parse time)`, t.start);
+    c.fail(
+      `${where} cannot use font-relative units (Chromium resolves them at parse time)`,
+      t.start,
+    );
   return r.value;
 }
 
-/** A `<percentage>` (token or math function of percentage type), as its number (50 for 50%). */
-function tryPercent(c: Cursor): number | undefined {
+/** Consumes a `,` (after optional whitespace); true if there was one. */
+function comma(c: Cursor): boolean {
   skipWhitespace(c);
-  const t = peek(c);
-  if (t.type === 'percentage') {
-    c.i++;
-    return t.value;
-  }
-  if (!isMath(c)) return undefined;
-  const save = c.i;
-  const r = mathValue(c);
-  if (!isType(r, PERCENT)) {
-    c.i = save;
-    return undefined;
-  }
-  if (r.font) c.fail('linear() cannot use font-relative units', t.start);
-  return r.value;
-}
-
-function comma(c: Cursor, what: string): void {
-  skipWhitespace(c);
-  const t = peek(c);
-  if (t.type !== ',') c.fail(`expected "," in ${what}`, t.start);
-  c.i++;
+  const found = peek(c).type === ',';
+  if (found) c.i++;
+  return found;
 }
 
 function parseCubicBezier(c: Cursor, options: CompatOptions | undefined): BeforeFlagEasingFunction {
   const v: number[] = [];
   for (let k = 0; k < 4; k++) {
-    if (k > 0) comma(c, 'cubic-bezier()');
+    if (k > 0 && !comma(c)) c.fail('expected "," in cubic-bezier()');
     skipWhitespace(c);
     const at = peek(c).start;
-    const x = tryNumber(c, 'cubic-bezier()');
+    const x = tryValue(c, 'cubic-bezier()');
     if (x === undefined) c.fail('expected a number in cubic-bezier()', at);
-    if ((k === 0 || k === 2) && !(x >= 0 && x <= 1)) {
-      c.fail(`cubic-bezier() x${k === 0 ? 1 : 2} must be in [0, 1], got ${x}`, at);
+    if (k % 2 === 0 && !(x >= 0 && x <= 1)) {
+      c.fail(`cubic-bezier() x${k / 2 + 1} must be in [0, 1], got ${x}`, at);
     }
     v.push(x);
   }
@@ -129,11 +104,10 @@ function parseSteps(c: Cursor, options: CompatOptions | undefined): BeforeFlagEa
   let count: number;
   let rounded = false;
   let resolved = true;
-  if (t.type === 'number') {
-    if (!t.integer || t.value < 1) c.fail('steps() needs a positive integer', t.start);
+  if (t.type === 'number' && t.integer && t.value >= 1) {
     c.i++;
     count = Math.min(t.value, INT_MAX);
-  } else if (isMath(c)) {
+  } else if (isMath(t)) {
     const r = mathValue(c);
     if (!isType(r, NUMBER)) c.fail('steps() needs a number', t.start);
     count = Math.round(r.value);
@@ -143,14 +117,13 @@ function parseSteps(c: Cursor, options: CompatOptions | undefined): BeforeFlagEa
     return c.fail('steps() needs a positive integer', t.start);
   }
   let position: StepPosition = 'end';
-  skipWhitespace(c);
-  if (peek(c).type === ',') {
-    c.i++;
+  if (comma(c)) {
     skipWhitespace(c);
     const p = peek(c);
     const name = p.type === 'ident' ? asciiLower(p.value) : '';
-    if (!STEP_POSITIONS.includes(name as StepPosition))
+    if (!STEP_POSITIONS.includes(name as StepPosition)) {
       c.fail('expected a <step-position>', p.start);
+    }
     position = name as StepPosition;
     c.i++;
   }
@@ -174,15 +147,15 @@ function parseLinearStop(c: Cursor): RawStop {
     if (t.type === ',' || t.type === ')' || t.type === 'eof') break;
     // Chromium's ConsumeLinearStop order: a number, else one or two percentages. A second
     // number is consumed and dropped before the percentage test, as Chromium does.
-    const v = tryNumber(c, 'linear()');
+    const v = tryValue(c, 'linear()');
     if (output === undefined && v !== undefined) {
       output = v;
       continue;
     }
-    const p = tryPercent(c);
+    const p = tryValue(c, 'linear()', true);
     if (a === undefined && p !== undefined) {
       a = p;
-      b = tryPercent(c);
+      b = tryValue(c, 'linear()', true);
       continue;
     }
     c.fail('unexpected value in a linear() stop', t.start);
@@ -197,30 +170,25 @@ function parseLinear(
   at: number,
 ): BeforeFlagEasingFunction {
   const stops: RawStop[] = [];
-  for (;;) {
-    stops.push(parseLinearStop(c));
-    skipWhitespace(c);
-    if (peek(c).type !== ',') break;
-    c.i++;
-  }
+  do stops.push(parseLinearStop(c));
+  while (comma(c));
   close(c, 'linear()');
   if (stops.length < 2) c.fail('linear() needs at least 2 stops (Chromium 156)', at);
   return linearFromPercentStops(stops, options);
 }
 
 function parse(text: string, options: CompatOptions | undefined): BeforeFlagEasingFunction {
-  const c = cursor(text);
+  const c: Cursor = cursor(text);
   skipWhitespace(c);
   const t = peek(c);
+  c.i++;
   let easing: BeforeFlagEasingFunction;
   if (t.type === 'ident') {
-    const name = asciiLower(t.value) as EasingKeyword;
-    if (!KEYWORDS.includes(name)) c.fail(`unknown easing "${t.value}"`, t.start);
-    c.i++;
+    const name = asciiLower(t.value);
+    if (!isKeyword(name)) c.fail(`unknown easing "${t.value}"`, t.start);
     easing = keywordEasing(name, options);
   } else if (t.type === 'function') {
     const name = asciiLower(t.value);
-    c.i++;
     if (name === 'cubic-bezier') easing = parseCubicBezier(c, options);
     else if (name === 'steps') easing = parseSteps(c, options);
     else if (name === 'linear') easing = parseLinear(c, options, t.start);
@@ -232,16 +200,6 @@ function parse(text: string, options: CompatOptions | undefined): BeforeFlagEasi
   const end = peek(c);
   if (end.type !== 'eof') c.fail('unexpected text after the easing', end.start);
   return easing;
-}
-
-function checkOptions(options: CompatOptions | undefined): void {
-  if (options !== undefined && (typeof options !== 'object' || options === null)) {
-    typeError(FN, 'options', 'an object or undefined', options);
-  }
-  const compat = options?.compat;
-  if (compat !== undefined && compat !== 'chromium') {
-    rangeError(FN, 'options.compat', '"chromium" or undefined', compat);
-  }
 }
 
 /**
@@ -273,7 +231,7 @@ function checkOptions(options: CompatOptions | undefined): void {
  */
 export function parseEasing(text: string, options?: CompatOptions): BeforeFlagEasingFunction {
   if (typeof text !== 'string') typeError(FN, 'text', 'a string', text);
-  checkOptions(options);
+  compatMode(FN, options);
   return parse(text, options);
 }
 
@@ -286,7 +244,7 @@ export function tryParseEasing(
   options?: CompatOptions,
 ): BeforeFlagEasingFunction | undefined {
   if (typeof text !== 'string') return undefined;
-  checkOptions(options);
+  compatMode(FN, options);
   try {
     return parse(text, options);
   } catch (error) {
