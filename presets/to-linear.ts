@@ -30,10 +30,11 @@
  *    per node until empty; the lattice outputs it covers at xₘ are the edges into node m. Each
  *    state is expanded once. Keeping every reachable state matters: greedy farthest reach from
  *    one vertex is not optimal (a vertex short of the farthest can leave a better way on).
- * 4. Fewest characters. With the inputs fixed, each vertex in turn (its neighbours fixed) takes
- *    the shortest decimal in its feasible interval; a percentage is printed only where the
- *    spec's fill-in (evenly spaced runs between known inputs, 0 and 100 % at the ends) would not
- *    give the same input.
+ * 4. Fewest characters. Each layer of the search is expanded cheapest first (the length of the
+ *    node's percentage plus the output's decimals), so among the shortest paths the search
+ *    prefers short text (a tie-break, not an optimum). Outputs print with at most d decimals,
+ *    trailing zeros dropped; a percentage only where the spec's fill-in (evenly spaced runs
+ *    between known inputs, 0 and 100 % at the ends) would not give the same input.
  * 5. Certificate. Every segment of the text is re-checked at every node it spans, within
  *    tₗ + σ/2, and with (|yₐ| + |y_b| + |slope|)·2⁻⁴⁹ ≤ σ, so that the rounding of the sweep, of
  *    Chromium's parsing (outputs are exact lattice decimals, inputs exact decimal percentages,
@@ -77,24 +78,16 @@ function buildGrid(f: EasingFunction, df: EasingFunction, limit: number): Grid {
   const y: number[] = [];
   const r: number[] = [];
   // Subdivide [k0, k1] (in UNIT numerators) recursively; push every node but the last.
-  const cell = (
-    k0: number,
-    y0: number,
-    d0: number,
-    k1: number,
-    y1: number,
-    d1: number,
-    depth: number,
-  ) => {
+  const cell = (k0: number, y0: number, d0: number, k1: number, y1: number, d1: number) => {
     const h = (k1 - k0) / UNIT;
     const bound = Math.max((h * Math.abs(d1 - d0)) / 4, Math.abs(y1 - y0 - (h * (d0 + d1)) / 2));
-    if (!(bound <= limit) && depth < DEPTH) {
+    if (!(bound <= limit) && k1 - k0 > 1) {
       const km = (k0 + k1) / 2;
       const xm = km / UNIT;
       const ym = f(xm);
       const dm = df(xm);
-      cell(k0, y0, d0, km, ym, dm, depth + 1);
-      cell(km, ym, dm, k1, y1, d1, depth + 1);
+      cell(k0, y0, d0, km, ym, dm);
+      cell(km, ym, dm, k1, y1, d1);
       return;
     }
     n.push(k0);
@@ -109,7 +102,7 @@ function buildGrid(f: EasingFunction, df: EasingFunction, limit: number): Grid {
     const k1 = (i + 1) * step;
     const y1 = f(k1 / UNIT);
     const d1 = df(k1 / UNIT);
-    cell(i * step, y0, d0, k1, y1, d1, 0);
+    cell(i * step, y0, d0, k1, y1, d1);
     y0 = y1;
     d0 = d1;
   }
@@ -151,109 +144,73 @@ function percent(k: number): string {
   return s.includes('e') ? decimal(p, DEPTH + 1) : s;
 }
 
-/** Decimals that k/scale needs (scale a power of 10). */
-function digitsOf(k: number, scale: number): number {
-  let d = 0;
-  for (let q = scale; q > 1 && k % q !== 0; q /= 10) d++;
-  return d;
-}
-
-/** The vertices of a shortest path: node indices and lattice outputs (integers over `scale`). */
-export interface Polyline {
-  readonly nodes: number[];
-  readonly steps: number[];
-}
-
 /**
  * The fewest-point polyline through the windows [lo[j], hi[j]] at the inputs x[j] (increasing),
- * vertices at nodes, outputs on the lattice ℤ/scale, from the lowest lattice output at node 0 to
- * the first one reached at the last node (step 3 above); `undefined` when there is none. Each
- * layer of the search is expanded in order of `cost[node]` plus the output's decimals, so that
- * among the shortest paths the search prefers short text (a tie-break, not an optimum).
- * Exported for the optimality test; not part of the presets entry.
+ * in lattice units: vertices at nodes with integer outputs, from ⌈lo[0]⌉ to the first state
+ * reached at the last node, as [node, output] pairs (step 3 above); `undefined` when there is
+ * none. Each layer of the search is expanded cheapest first by `cost(node, output)`, so that
+ * among the shortest paths it prefers short text (a tie-break, not an optimum). Exported for the
+ * optimality test; not part of the presets entry.
  */
 export function shortestPolyline(
   x: readonly number[],
   lo: readonly number[],
   hi: readonly number[],
-  scale: number,
-  cost: readonly number[] = [],
-): Polyline | undefined {
+  cost: (node: number, output: number) => number = () => 0,
+): [number, number][] | undefined {
   const n = x.length;
-  const first = new Float64Array(n);
-  const base = new Int32Array(n + 1);
-  for (let j = 0; j < n; j++) {
-    const l = lo[j] as number;
-    const h = hi[j] as number;
-    let a = Math.ceil(l * scale) - 1;
-    while (a / scale < l) a++;
-    let b = Math.floor(h * scale) + 1;
-    while (b / scale > h) b--;
-    if (!(b >= a)) return undefined;
-    first[j] = a;
-    base[j + 1] = (base[j] as number) + b - a + 1;
-  }
-  const total = base[n] as number;
-  const prev = new Int32Array(total).fill(-1);
-  const node = new Int32Array(total);
-  const left = new Int32Array(n);
-  for (let j = 0; j < n; j++) {
-    node.fill(j, base[j], base[j + 1]);
-    left[j] = (base[j + 1] as number) - (base[j] as number);
-  }
-  const queue = new Int32Array(total);
-  const price = new Float64Array(total);
+  // State s = node·w + (output − ⌈lo[node]⌉); prev[s] is the state it was first reached from.
+  const w = Math.ceil(lo.reduce((m, l, j) => Math.max(m, (hi[j] as number) - l), 0)) + 2;
+  const prev = new Int32Array(n * w).fill(-1);
+  const price = new Float64Array(n * w);
+  // Unvisited states per node (a node with none is only swept through).
+  const left = hi.map((h, j) => Math.floor(h) - Math.ceil(lo[j] as number) + 1);
+  const at = (s: number): [number, number] => {
+    const j = Math.floor(s / w);
+    return [j, Math.ceil(lo[j] as number) + (s % w)];
+  };
   prev[0] = 0;
-  let head = 0;
-  let tail = 1;
-  let layer = 1;
-  let found = n === 1 ? 0 : -1;
-  while (head < tail && found < 0) {
-    if (head === layer) {
-      // A layer is complete: expand the next one cheapest first, so ties go to shorter text.
-      queue.subarray(head, tail).sort((a, b) => (price[a] as number) - (price[b] as number));
-      layer = tail;
-    }
-    const s = queue[head++] as number;
-    const i = node[s] as number;
-    const xi = x[i] as number;
-    const u = ((first[i] as number) + s - (base[i] as number)) / scale;
-    let low = Number.NEGATIVE_INFINITY;
-    let high = Number.POSITIVE_INFINITY;
-    for (let m = i + 1; m < n && found < 0; m++) {
-      const d = (x[m] as number) - xi;
-      low = Math.max(low, ((lo[m] as number) - u) / d);
-      high = Math.min(high, ((hi[m] as number) - u) / d);
-      if (!(low <= high)) break;
-      if (left[m] === 0) continue;
-      const f0 = first[m] as number;
-      const b0 = (base[m] as number) - f0;
-      const k1 = Math.min((base[m + 1] as number) - 1, b0 + Math.floor((u + high * d) * scale));
-      for (let t = Math.max(b0 + f0, b0 + Math.ceil((u + low * d) * scale)); t <= k1; t++) {
-        if (prev[t] >= 0) continue;
-        prev[t] = s;
-        price[t] = (cost[m] ?? 0) + digitsOf(t - b0, scale);
-        queue[tail++] = t;
-        left[m]--;
-        if (m === n - 1) {
-          found = t;
-          break;
+  let found = -1;
+  let layer = [0];
+  search: while (layer.length) {
+    const next: number[] = [];
+    layer.sort((a, b) => (price[a] as number) - (price[b] as number));
+    for (const s of layer) {
+      const [i, u] = at(s);
+      let low = Number.NEGATIVE_INFINITY;
+      let high = Number.POSITIVE_INFINITY;
+      for (let m = i + 1; m < n; m++) {
+        const d = (x[m] as number) - (x[i] as number);
+        low = Math.max(low, ((lo[m] as number) - u) / d);
+        high = Math.min(high, ((hi[m] as number) - u) / d);
+        if (!(low <= high)) break;
+        if (!left[m]) continue;
+        const a = Math.ceil(lo[m] as number);
+        const b = Math.min(hi[m] as number, u + high * d);
+        for (let k = Math.max(a, Math.ceil(u + low * d)); k <= b; k++) {
+          const t = m * w + k - a;
+          if (prev[t] !== -1) continue;
+          prev[t] = s;
+          price[t] = cost(m, k);
+          left[m]--;
+          next.push(t);
+          if (m === n - 1) {
+            found = t;
+            break search;
+          }
         }
       }
     }
+    layer = next;
   }
   if (found < 0) return undefined;
-  const nodes: number[] = [];
-  const steps: number[] = [];
-  for (let s = found; ; s = prev[s] as number) {
-    const j = node[s] as number;
-    nodes.unshift(j);
-    steps.unshift((first[j] as number) + s - (base[j] as number));
-    if (s === 0) break;
+  const path = [at(found)];
+  for (let s = found; s; ) {
+    s = prev[s] as number;
+    path.unshift(at(s));
   }
-  return { nodes, steps };
+  return path;
 }
-
 /**
  * The CSS `linear()` text with the fewest points (on the discretization described above) whose
  * piecewise-linear curve, as Chromium parses and evaluates it, stays within `accuracy` of
@@ -282,71 +239,32 @@ export function toLinear(
   const { n: num, x, y, r } = buildGrid(easing, easingDerivative(easing), accuracy / 4);
   const sigma = accuracy / 256;
   const digits = Math.max(0, Math.ceil(Math.log10(10 / accuracy)));
-  const scale = 10 ** digits;
+  // Lattice step: the largest of 5, 2, 1 × 10^−digits that is ≤ accuracy/10.
+  const scale =
+    [2, 5, 10].map((m) => m * 10 ** (digits - 1)).find((s) => s * accuracy >= 10) ?? 10 ** digits;
   const last = x.length - 1;
   const tol = x.map((_, j) => accuracy - sigma - Math.max(r[j - 1] ?? 0, r[j] ?? 0));
-  const lo = y.map((v, j) => v - (tol[j] as number));
-  const hi = y.map((v, j) => v + (tol[j] as number));
   if (!tol.every((t) => t >= 0)) return undefined;
+  const lo = y.map((v, j) => (v - (tol[j] as number)) * scale);
+  const hi = y.map((v, j) => (v + (tol[j] as number)) * scale);
   for (const j of [0, last]) {
-    const end = Math.round((y[j] as number) * scale) / scale;
-    if (!(Math.abs(end - (y[j] as number)) <= (tol[j] as number))) return undefined;
+    const end = Math.round((y[j] as number) * scale);
+    if (!(end >= (lo[j] as number) && end <= (hi[j] as number))) return undefined;
     lo[j] = hi[j] = end;
   }
-  const path = shortestPolyline(
-    x,
-    lo,
-    hi,
-    scale,
-    num.map((k) => percent(k).length),
-  );
-  if (path === undefined || path.nodes.length > maxPoints) return undefined;
-  const { nodes } = path;
-  const values = path.steps.map((k) => k / scale);
-
-  // Does the segment (node a, ya)–(node b, yb) pass step 5's check?
-  const ok = (a: number, ya: number, b: number, yb: number): boolean => {
-    const xa = x[a] as number;
-    const w = (x[b] as number) - xa;
-    const dy = yb - ya;
-    if (!((Math.abs(ya) + Math.abs(yb) + Math.abs(dy / w)) * 2 ** -49 <= sigma)) return false;
-    for (let l = a; l <= b; l++) {
-      const e = ya + (((x[l] as number) - xa) / w) * dy - (y[l] as number);
-      if (!(Math.abs(e) <= (tol[l] as number) + sigma / 2)) return false;
-    }
-    return true;
-  };
-  // Step 4: each inner vertex's feasible interval from the windows its two segments span.
-  for (let i = 1; i < nodes.length - 1; i++) {
-    const c = nodes[i] as number;
-    const xc = x[c] as number;
-    let vlo = lo[c] as number;
-    let vhi = hi[c] as number;
-    for (const o of [i - 1, i + 1]) {
-      const p = nodes[o] as number;
-      const yo = values[o] as number;
-      const xo = x[p] as number;
-      for (let l = Math.min(p, c) + 1; l < Math.max(p, c); l++) {
-        const w = ((x[l] as number) - xo) / (xc - xo);
-        vlo = Math.max(vlo, yo + ((lo[l] as number) - yo) / w);
-        vhi = Math.min(vhi, yo + ((hi[l] as number) - yo) / w);
-      }
-    }
-    for (let e = 0; e < digits; e++) {
-      const v = Math.ceil(vlo * 10 ** e) / 10 ** e;
-      if (v > vhi) continue;
-      const a = nodes[i - 1] as number;
-      const b = nodes[i + 1] as number;
-      if (ok(a, values[i - 1] as number, c, v) && ok(c, v, b, values[i + 1] as number)) {
-        values[i] = v;
-      }
-      break;
-    }
-  }
+  const pct = num.map((k) => percent(k).length);
+  const path = shortestPolyline(x, lo, hi, (j, k) => (pct[j] as number) + String(k / scale).length);
+  if (path === undefined || path.length > maxPoints) return undefined;
+  const nodes = path.map((p) => p[0]);
+  const values = path.map((p) => p[1] / scale);
+  // Step 5: slopes small enough for the rounding to stay below σ/2.
   for (let i = 1; i < nodes.length; i++) {
-    const a = nodes[i - 1] as number;
-    const b = nodes[i] as number;
-    if (!ok(a, values[i - 1] as number, b, values[i] as number)) return undefined;
+    const ya = values[i - 1] as number;
+    const yb = values[i] as number;
+    const dx = (x[nodes[i] as number] as number) - (x[nodes[i - 1] as number] as number);
+    if (!((Math.abs(ya) + Math.abs(yb) + Math.abs((yb - ya) / dx)) * 2 ** -49 <= sigma)) {
+      return undefined;
+    }
   }
 
   const parts = nodes.map((v, i) => {
