@@ -164,14 +164,6 @@ function build(w0: number, zeta: number, v0: number, delta: number): Spring {
   };
 }
 
-function common(options: SpringPhysicsOptions | SpringPerceptualOptions): [number, number] {
-  const { velocity = 0, restDelta = 0.001 } = options;
-  assertFinite('spring', 'velocity', velocity);
-  assertFinite('spring', 'restDelta', restDelta);
-  if (!(restDelta > 0 && restDelta < 1)) rangeError('spring', 'restDelta', 'in (0, 1)', restDelta);
-  return [velocity, restDelta];
-}
-
 /**
  * A spring easing and its settling duration, from its physics (`{ mass, stiffness, damping,
  * velocity }`) or by feel (`{ duration, bounce }`, Apple's definition). See the module comment
@@ -184,7 +176,10 @@ function common(options: SpringPhysicsOptions | SpringPerceptualOptions): [numbe
  * velocity. {TypeError} when physics and perceptual options are mixed.
  */
 export function spring(options: SpringPhysicsOptions | SpringPerceptualOptions = {}): Spring {
-  const [v0, delta] = common(options);
+  const { velocity: v0 = 0, restDelta: delta = 0.001 } = options;
+  assertFinite('spring', 'velocity', v0);
+  assertFinite('spring', 'restDelta', delta);
+  if (!(delta > 0 && delta < 1)) rangeError('spring', 'restDelta', 'in (0, 1)', delta);
   if ('duration' in options || 'bounce' in options) {
     if ('mass' in options || 'stiffness' in options || 'damping' in options) {
       typeError(
