@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { presetCatalog } from '../../presets/catalog';
 import * as standins from '../../presets/css-standins';
 import type { EasingFunction } from '../../src/easing/index';
+import { serializeEasing } from '../../src/easing/index';
 import { maxDeviation } from './close';
 
 const byName = new Map(presetCatalog.map((e) => [e.name, e]));
@@ -10,6 +11,16 @@ const entries = presetCatalog.filter((e) => e.kind === 'cubic-bezier');
 describe('cubic-bezier stand-ins', () => {
   it('every stand-in export is in the catalog, and only those', () => {
     expect(entries.map((e) => e.name).sort()).toEqual(Object.keys(standins).sort());
+  });
+
+  it('each entry names its curve in CSS and the formula it imitates by its name', () => {
+    for (const entry of entries) {
+      expect(entry.formula, entry.name).toBe(serializeEasing(entry.easing));
+      // easeInOutQuad imitates quadInOut, easeOutBack backOut …
+      const [, shape, family] = /^ease(In|Out|InOut)([A-Z][a-z]+)$/.exec(entry.name) ?? [];
+      expect(entry.standsFor, entry.name).toBe(`${family?.toLowerCase()}${shape}`);
+    }
+    expect(byName.get('easeInOutBack')?.formula).toBe('cubic-bezier(0.68, -0.6, 0.32, 1.6)');
   });
 
   it.each(entries.map((e) => [e.name, e] as const))(
