@@ -83,13 +83,8 @@ export function peek(c: Cursor): Token {
   return c.tokens[Math.min(c.i, c.tokens.length - 1)] as Token;
 }
 
-export function skipWhitespace(c: Cursor): void {
-  while (peek(c).type === 'whitespace') c.i++;
-}
-
 /** Consumes the `)` closing a block; the end of the input closes every open block. */
 export function close(c: Cursor, what: string): void {
-  skipWhitespace(c);
   const t = peek(c);
   if (t.type === ')') c.i++;
   else if (t.type !== 'eof') c.fail(`expected "," or ")" in ${what}`, t.start);
@@ -295,7 +290,6 @@ function enter(c: Cursor, at: number): void {
 }
 
 function leaf(c: Cursor): Typed {
-  skipWhitespace(c);
   const t = peek(c);
   c.i++;
   switch (t.type) {
@@ -344,13 +338,8 @@ function operator(c: Cursor, ops: string): string | undefined {
 function product(c: Cursor): Typed {
   let left = leaf(c);
   for (;;) {
-    const save = c.i;
-    skipWhitespace(c);
     const op = operator(c, '*/');
-    if (op === undefined) {
-      c.i = save;
-      return left;
-    }
+    if (op === undefined) return left;
     c.i++;
     const right = leaf(c);
     const times = op === '*';
@@ -367,19 +356,14 @@ function product(c: Cursor): Typed {
 function sum(c: Cursor): Typed {
   let left = product(c);
   for (;;) {
-    const save = c.i;
-    const spaced = peek(c).type === 'whitespace';
-    skipWhitespace(c);
     const op = operator(c, '+-');
-    if (op === undefined) {
-      c.i = save;
-      return left;
-    }
-    if (!spaced || c.tokens[c.i + 1]?.type !== 'whitespace') {
+    if (op === undefined) return left;
+    const next = c.tokens[c.i + 1] as Token;
+    if (peek(c).space < 0 || next.space < 0) {
       c.fail(`"${op}" needs whitespace on both sides in a math expression`);
     }
     c.i++;
-    const rightStart = peek(c).start;
+
     const right = product(c);
     // Equal types, or equal once the percent hint applies.
     const hinted = percentAsLength(left.type);
@@ -389,7 +373,7 @@ function sum(c: Cursor): Typed {
         ? hinted
         : c.fail(
             `cannot add ${describeType(left.type)} and ${describeType(right.type)}`,
-            rightStart,
+            next.space,
           );
     left = {
       value: op === '+' ? left.value + right.value : left.value - right.value,
@@ -417,14 +401,12 @@ function mathFunction(c: Cursor, rawName: string, at: number): Typed {
     const keywords = KEYWORDS[name] ?? [];
     const list: (Typed | string)[] = [];
     for (;;) {
-      skipWhitespace(c);
       const t = peek(c);
       const keyword = t.type === 'ident' ? asciiLower(t.value) : '';
       if (keywords.includes(keyword)) {
         c.i++;
         list.push(keyword);
       } else list.push(sum(c));
-      skipWhitespace(c);
       if (peek(c).type !== ',') break;
       c.i++;
     }

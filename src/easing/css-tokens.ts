@@ -14,26 +14,20 @@
 /** Numeric token values are clamped to ±FLT_MAX, as Blink does when it builds the value. */
 const FLT_MAX = 3.4028234663852886e38;
 
-export type Token =
-  | {
-      readonly type: 'ident' | 'function' | 'delim';
-      readonly value: string;
-      readonly start: number;
-    }
-  | {
-      readonly type: 'number';
-      readonly value: number;
-      readonly integer: boolean;
-      readonly start: number;
-    }
-  | { readonly type: 'percentage'; readonly value: number; readonly start: number }
-  | {
-      readonly type: 'dimension';
-      readonly value: number;
-      readonly unit: string;
-      readonly start: number;
-    }
-  | { readonly type: 'whitespace' | '(' | ')' | ',' | 'eof'; readonly start: number };
+type TokenKind =
+  | { readonly type: 'ident' | 'function' | 'delim'; readonly value: string }
+  | { readonly type: 'number'; readonly value: number; readonly integer: boolean }
+  | { readonly type: 'percentage'; readonly value: number }
+  | { readonly type: 'dimension'; readonly value: number; readonly unit: string }
+  | { readonly type: '(' | ')' | ',' | 'eof' };
+
+/**
+ * A token, where it starts in the text and where the whitespace before it starts (since the
+ * previous token; comments are not whitespace), or −1. Whitespace is not a token of its own: the
+ * only rule that looks at it is calc()'s `+`/`-`, which needs it on both sides (and an error in
+ * its right operand points at the whitespace after it, as the first version did).
+ */
+export type Token = TokenKind & { readonly start: number; readonly space: number };
 
 /** ASCII-only lower case: CSS keyword matching folds A–Z and nothing else (not the Kelvin sign). */
 export const asciiLower = (s: string): string => s.replace(/[A-Z]+/g, (m) => m.toLowerCase());
@@ -69,25 +63,29 @@ export function tokenize(text: string): Token[] {
   // NUL → U+FFFD keeps every offset; the newlines are matched as written.
   const s = text.replace(/\0/g, '\ufffd');
   const tokens: Token[] = [];
+  let space = -1;
+  const push = (token: TokenKind, start: number): void => {
+    tokens.push({ ...token, start, space });
+    space = -1;
+  };
   TOKEN.lastIndex = 0;
   for (let m = TOKEN.exec(s); m !== null; m = TOKEN.exec(s)) {
-    const start = m.index;
-    const [all, space, num, exponent, suffix, ident, paren] = m;
-    if (space !== undefined) tokens.push({ type: 'whitespace', start });
+    const [all, blank, num, exponent, suffix, ident, paren] = m;
+    if (blank !== undefined) space = space < 0 ? m.index : space;
     else if (num !== undefined) {
       const value = Math.max(-FLT_MAX, Math.min(FLT_MAX, Number(num)));
-      if (suffix === '%') tokens.push({ type: 'percentage', value, start });
+      if (suffix === '%') push({ type: 'percentage', value }, m.index);
       else if (suffix !== undefined) {
-        tokens.push({ type: 'dimension', value, unit: asciiLower(decodeEscapes(suffix)), start });
+        push({ type: 'dimension', value, unit: asciiLower(decodeEscapes(suffix)) }, m.index);
       } else {
         const integer = exponent === undefined && !num.includes('.');
-        tokens.push({ type: 'number', value, integer, start });
+        push({ type: 'number', value, integer }, m.index);
       }
     } else if (ident !== undefined) {
-      tokens.push({ type: paren ? 'function' : 'ident', value: decodeEscapes(ident), start });
-    } else if (all === '(' || all === ')' || all === ',') tokens.push({ type: all, start });
-    else if (!all.startsWith('/*')) tokens.push({ type: 'delim', value: all, start });
+      push({ type: paren ? 'function' : 'ident', value: decodeEscapes(ident) }, m.index);
+    } else if (all === '(' || all === ')' || all === ',') push({ type: all }, m.index);
+    else if (!all.startsWith('/*')) push({ type: 'delim', value: all }, m.index);
   }
-  tokens.push({ type: 'eof', start: text.length });
+  push({ type: 'eof' }, text.length);
   return tokens;
 }

@@ -13,7 +13,6 @@ import {
   NUMBER,
   PERCENT,
   peek,
-  skipWhitespace,
 } from './css-math';
 import { asciiLower, type Token, tokenize } from './css-tokens';
 import { cubicBezier } from './cubic-bezier';
@@ -52,7 +51,6 @@ const isMath = (t: Token): boolean => t.type === 'function' && isMathFunction(t.
  * depends on the font size is rejected there.
  */
 function tryValue(c: Cursor, where: string, percent = false): number | undefined {
-  skipWhitespace(c);
   const t = peek(c);
   if ((t.type === 'number' && !percent) || (t.type === 'percentage' && percent)) {
     c.i++;
@@ -73,9 +71,8 @@ function tryValue(c: Cursor, where: string, percent = false): number | undefined
   return r.value;
 }
 
-/** Consumes a `,` (after optional whitespace); true if there was one. */
+/** Consumes a `,`; true if there was one. */
 function comma(c: Cursor): boolean {
-  skipWhitespace(c);
   const found = peek(c).type === ',';
   if (found) c.i++;
   return found;
@@ -85,7 +82,6 @@ function parseCubicBezier(c: Cursor, options: CompatOptions | undefined): Before
   const v: number[] = [];
   for (let k = 0; k < 4; k++) {
     if (k > 0 && !comma(c)) c.fail('expected "," in cubic-bezier()');
-    skipWhitespace(c);
     const at = peek(c).start;
     const x = tryValue(c, 'cubic-bezier()');
     if (x === undefined) c.fail('expected a number in cubic-bezier()', at);
@@ -99,7 +95,6 @@ function parseCubicBezier(c: Cursor, options: CompatOptions | undefined): Before
 }
 
 function parseSteps(c: Cursor, options: CompatOptions | undefined): BeforeFlagEasingFunction {
-  skipWhitespace(c);
   const t = peek(c);
   let count: number;
   let rounded = false;
@@ -118,7 +113,6 @@ function parseSteps(c: Cursor, options: CompatOptions | undefined): BeforeFlagEa
   }
   let position: StepPosition = 'end';
   if (comma(c)) {
-    skipWhitespace(c);
     const p = peek(c);
     const name = p.type === 'ident' ? asciiLower(p.value) : '';
     if (!STEP_POSITIONS.includes(name as StepPosition)) {
@@ -142,7 +136,6 @@ function parseLinearStop(c: Cursor): RawStop {
   let a: number | undefined;
   let b: number | undefined;
   for (;;) {
-    skipWhitespace(c);
     const t = peek(c);
     if (t.type === ',' || t.type === ')' || t.type === 'eof') break;
     // Chromium's ConsumeLinearStop order: a number, else one or two percentages. A second
@@ -179,7 +172,6 @@ function parseLinear(
 
 function parse(text: string, options: CompatOptions | undefined): BeforeFlagEasingFunction {
   const c: Cursor = cursor(text);
-  skipWhitespace(c);
   const t = peek(c);
   c.i++;
   let easing: BeforeFlagEasingFunction;
@@ -196,7 +188,6 @@ function parse(text: string, options: CompatOptions | undefined): BeforeFlagEasi
   } else {
     return c.fail(t.type === 'eof' ? 'empty easing' : 'expected an easing', t.start);
   }
-  skipWhitespace(c);
   const end = peek(c);
   if (end.type !== 'eof') c.fail('unexpected text after the easing', end.start);
   return easing;
