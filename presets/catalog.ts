@@ -126,7 +126,7 @@ function build(): PresetEntry[] {
   const entries: PresetEntry[] = [];
   for (const [family, f, easings] of families) {
     easings.forEach((easing, i) => {
-      const [shape, formula] = shapes[i] ?? ['', ''];
+      const [shape, formula] = shapes[i];
       const name = family + shape;
       entries.push({
         name,
@@ -151,7 +151,7 @@ function build(): PresetEntry[] {
   });
   for (const [family, easings, errors] of standins) {
     easings.forEach((easing, i) => {
-      const shape = shapes[i]?.[0];
+      const shape = shapes[i][0];
       const d = describeEasing(easing);
       entries.push({
         name: `ease${shape}${family}`,
