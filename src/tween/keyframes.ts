@@ -211,6 +211,49 @@ function perProperty(
   return map;
 }
 
+/**
+ * The key of the form `{ key: [a, b] }` (one own property, two finite numbers), else undefined.
+ * The names `offset`, `easing`, `composite`, `from` and `to` take the general path.
+ */
+function pairKey(keyframes: Keyframes): string | undefined {
+  const record = plainRecord(keyframes);
+  if (record === undefined) return undefined;
+  let found: string | undefined;
+  for (const key in record) {
+    if (found !== undefined || !plainKey(record, key) || !isFinitePair(record[key]))
+      return undefined;
+    found = key;
+  }
+  return found;
+}
+
+/** Keyframes given as an object (not a list), as a record; else undefined. */
+function plainRecord(keyframes: Keyframes): Readonly<Record<string, unknown>> | undefined {
+  return Array.isArray(keyframes) || typeof keyframes !== 'object' || keyframes === null
+    ? undefined
+    : (keyframes as Readonly<Record<string, unknown>>);
+}
+
+/** An own key that names a property (not `offset`, `easing`, `composite`, `from`, `to`). */
+function plainKey(record: Readonly<Record<string, unknown>>, key: string): boolean {
+  return (
+    Object.hasOwn(record, key) &&
+    key !== 'offset' &&
+    key !== 'easing' &&
+    key !== 'composite' &&
+    key !== 'from' &&
+    key !== 'to'
+  );
+}
+
+/** `[a, b]` with two finite numbers. */
+function isFinitePair(v: unknown): v is readonly [number, number] {
+  if (!Array.isArray(v) || v.length !== 2) return false;
+  const a: unknown = v[0];
+  const b: unknown = v[1];
+  return typeof a === 'number' && typeof b === 'number' && Number.isFinite(a) && Number.isFinite(b);
+}
+
 const NO_EASINGS: readonly undefined[] = [undefined, undefined];
 /** Shape markers for `new Channel(key, PAIR, 0, a, b)` and `new Channel(key, TO_ONLY, 0, b)`. */
 const PAIR: readonly RawKeyframe[] = [
@@ -297,6 +340,11 @@ export class Channel {
     }
     this.underlying = dim === 0 ? [0] : new Array(width).fill(0);
     this.simple = n === 2 && dim === 0 && this.easings[0] === undefined;
+  }
+
+  /** Whether every keyframe value is given (none is the underlying value). */
+  get explicit(): boolean {
+    return this.implicit.length === 0;
   }
 
   /** Reads the underlying value and fills the implicit keyframes with it. */
@@ -426,8 +474,14 @@ export class Channel {
 export class KeyframeEffect implements Effect {
   readonly target: object;
   readonly timing: NormalizedTiming;
-  /** @internal */ readonly channels: Channel[];
-  private readonly record: Record<string, unknown>;
+  // The commonest form, one property `{ key: [a, b] }`, is held inline (`_channels` undefined):
+  // its key, its two values and its underlying value, with no Channel until `channels` is read.
+  private _channels: Channel[] | undefined = undefined;
+  private readonly _key: string = '';
+  private readonly _a: number = 0;
+  private readonly _b: number = 0;
+  private _underlying = 0;
+  private _captured = false;
 
   constructor(
     target: object,
@@ -439,19 +493,42 @@ export class KeyframeEffect implements Effect {
       typeError(FN, 'target', 'an object', target);
     }
     this.target = target;
-    this.record = target as Record<string, unknown>;
     this.timing = timing;
     if (channels) {
-      this.channels = channels;
+      this._channels = channels;
       return;
     }
-    const simple = this.simpleForm(keyframes);
-    if (simple !== undefined) {
-      this.channels = simple;
+    const key = pairKey(keyframes);
+    if (key !== undefined) {
+      const pair = (keyframes as Readonly<Record<string, readonly [number, number]>>)[
+        key
+      ] as readonly [number, number];
+      this._key = key;
+      this._a = pair[0];
+      this._b = pair[1];
       return;
     }
-    this.channels = [];
-    for (const [key, frames] of perProperty(keyframes, this.record)) {
+    const record = target as Record<string, unknown>;
+    this._channels = this.simpleForm(keyframes) ?? this.general(keyframes, record);
+  }
+
+  /** @internal One Channel per property (built on first use for the inline form). */
+  get channels(): Channel[] {
+    if (this._channels === undefined) {
+      const channel = new Channel(this._key, PAIR, 0, this._a, this._b);
+      if (this._captured) {
+        channel.underlying[0] = this._underlying;
+        channel.captured = true;
+      }
+      this._channels = [channel];
+    }
+    return this._channels;
+  }
+
+  /** The general keyframe parser (`perProperty`), then one Channel per property. */
+  private general(keyframes: Keyframes, record: Record<string, unknown>): Channel[] {
+    const channels: Channel[] = [];
+    for (const [key, frames] of perProperty(keyframes, record)) {
       const vector = frames.find((f) => f.value !== undefined && isVector(f.value));
       const dim = vector ? (vector.value as readonly number[]).length : 0;
       for (const f of frames) {
@@ -468,7 +545,7 @@ export class KeyframeEffect implements Effect {
       const needsUnderlying =
         frames.length === 0 || frames[0]?.offset !== 0 || frames[frames.length - 1]?.offset !== 1;
       if (needsUnderlying) {
-        const current = this.record[key];
+        const current = record[key];
         const ok =
           dim === 0
             ? typeof current === 'number'
@@ -482,8 +559,9 @@ export class KeyframeEffect implements Effect {
           );
         }
       }
-      this.channels.push(new Channel(key, frames, dim));
+      channels.push(new Channel(key, frames, dim));
     }
+    return channels;
   }
 
   /**
@@ -491,36 +569,17 @@ export class KeyframeEffect implements Effect {
    * built without the general parser. Returns undefined, having built nothing, for anything else.
    */
   private simpleForm(keyframes: Keyframes): Channel[] | undefined {
-    if (Array.isArray(keyframes) || typeof keyframes !== 'object' || keyframes === null)
-      return undefined;
-    const record = keyframes as Readonly<Record<string, unknown>>;
+    const record = plainRecord(keyframes);
+    if (record === undefined) return undefined;
+    const target = this.target as Record<string, unknown>;
     let count = 0;
     for (const key in record) {
       count++;
-      if (!Object.hasOwn(record, key)) return undefined;
-      if (
-        key === 'offset' ||
-        key === 'easing' ||
-        key === 'composite' ||
-        key === 'from' ||
-        key === 'to'
-      )
-        return undefined;
+      if (!plainKey(record, key)) return undefined;
       const v = record[key];
       if (typeof v === 'number') {
-        if (!Number.isFinite(v) || typeof this.record[key] !== 'number') return undefined;
-      } else if (!Array.isArray(v) || v.length !== 2) return undefined;
-      else {
-        const a: unknown = v[0];
-        const b: unknown = v[1];
-        if (
-          typeof a !== 'number' ||
-          typeof b !== 'number' ||
-          !Number.isFinite(a) ||
-          !Number.isFinite(b)
-        )
-          return undefined;
-      }
+        if (!Number.isFinite(v) || typeof target[key] !== 'number') return undefined;
+      } else if (!isFinitePair(v)) return undefined;
     }
     // Sized exactly: `[]` + push would reserve room for 17 channels.
     const channels: Channel[] = new Array(count);
@@ -535,22 +594,49 @@ export class KeyframeEffect implements Effect {
     return channels;
   }
 
-  /** @internal The single plain number channel, once captured (the scheduler writes it inline). */
-  direct(): Channel | undefined {
-    const channel = this.channels.length === 1 ? this.channels[0] : undefined;
-    if (channel === undefined || !channel.simple || channel.bump !== undefined || !channel.captured)
-      return undefined;
-    return channel;
+  /**
+   * @internal The one number property the scheduler may write inline (`a·(1 − p) + b·p`, after
+   * the first write, which `apply` makes): a single plain two-keyframe channel whose values are
+   * known (both given, or captured). Undefined otherwise.
+   */
+  directKey(): string | undefined {
+    const channels = this._channels;
+    if (channels === undefined) return this._key;
+    const channel = channels.length === 1 ? channels[0] : undefined;
+    if (channel === undefined || !channel.simple || channel.bump !== undefined) return undefined;
+    return channel.captured || channel.explicit ? channel.key : undefined;
+  }
+
+  /** @internal Value `i` (0: the first keyframe, 1: the last) of the `directKey` property. */
+  directValue(i: 0 | 1): number {
+    const channels = this._channels;
+    if (channels === undefined) return i === 0 ? this._a : this._b;
+    return (channels[0] as Channel).values[i] as number;
   }
 
   apply(progress: number): void {
-    const channels = this.channels;
-    const target = this.record;
+    const channels = this._channels;
+    const target = this.target as Record<string, unknown>;
+    if (channels === undefined) {
+      const key = this._key;
+      if (!this._captured) {
+        const current = target[key];
+        this._underlying = typeof current === 'number' ? current : 0;
+        this._captured = true;
+      }
+      target[key] = lerp(this._a, this._b, progress);
+      return;
+    }
     for (let i = 0; i < channels.length; i++) (channels[i] as Channel).write(target, progress);
   }
 
   clear(): void {
-    const channels = this.channels;
-    for (let i = channels.length - 1; i >= 0; i--) (channels[i] as Channel).restore(this.record);
+    const channels = this._channels;
+    const target = this.target as Record<string, unknown>;
+    if (channels === undefined) {
+      if (this._captured) target[this._key] = this._underlying;
+      return;
+    }
+    for (let i = channels.length - 1; i >= 0; i--) (channels[i] as Channel).restore(target);
   }
 }

@@ -175,6 +175,17 @@ function activeAfter(t: NormalizedTiming): number {
   return Math.max(Math.min(t.delay + t.activeDuration, t.endTime), 0);
 }
 
+/** A tween's rarely used state: its callbacks and its `finished` promise. */
+class TweenExtras {
+  onStart: TweenCallback | undefined = undefined;
+  onUpdate: TweenCallback | undefined = undefined;
+  onRepeat: TweenCallback | undefined = undefined;
+  onComplete: TweenCallback | undefined = undefined;
+  finished: Promise<Tween> | undefined = undefined;
+  resolve: ((tween: Tween) => void) | undefined = undefined;
+  reject: ((reason: unknown) => void) | undefined = undefined;
+}
+
 /**
  * A playing effect: Web Animations' `Animation` (start time, hold time, playback rate, play
  * state, `finished`) with callbacks. Created by `Scheduler.animate` / `Scheduler.play`; the
@@ -196,8 +207,6 @@ export class Tween {
   /** @internal */ _index = -1;
   /** @internal */ _wake = 0;
 
-  // The fast path's copy of the timing.
-
   // Sampling state.
   /** @internal */ _iteration = Number.NaN;
   /** @internal */ _started = false;
@@ -205,13 +214,8 @@ export class Tween {
   /** @internal */ _events = 0;
   /** @internal */ _listens = 0;
 
-  private _onStart: TweenCallback | undefined;
-  private _onUpdate: TweenCallback | undefined;
-  private _onRepeat: TweenCallback | undefined;
-  private _onComplete: TweenCallback | undefined;
-  private _finished: Promise<Tween> | undefined;
-  private _resolve: ((tween: Tween) => void) | undefined;
-  private _reject: ((reason: unknown) => void) | undefined;
+  /** Callbacks and the `finished` promise, allocated by the first tween that needs them. */
+  private _x: TweenExtras | undefined = undefined;
 
   /** @internal Use `scheduler.play(effect)` or `scheduler.animate(…)`. */
   constructor(scheduler: Scheduler, effect: Effect, playbackRate: number) {
@@ -227,36 +231,41 @@ export class Tween {
   }
 
   get onStart(): TweenCallback | undefined {
-    return this._onStart;
+    return this._x?.onStart;
   }
   /** Called on the tick the tween first enters its active phase after `play()`. */
   set onStart(callback: TweenCallback | undefined) {
-    this._onStart = callback;
     this._listen(EV_START, callback);
+    this._more().onStart = callback;
   }
   get onUpdate(): TweenCallback | undefined {
-    return this._onUpdate;
+    return this._x?.onUpdate;
   }
   /** Called on every tick on which the tween wrote its effect. */
   set onUpdate(callback: TweenCallback | undefined) {
-    this._onUpdate = callback;
     this._listen(EV_UPDATE, callback);
+    this._more().onUpdate = callback;
   }
   get onRepeat(): TweenCallback | undefined {
-    return this._onRepeat;
+    return this._x?.onRepeat;
   }
   /** Called on a tick on which the current iteration changed while the tween was active. */
   set onRepeat(callback: TweenCallback | undefined) {
-    this._onRepeat = callback;
     this._listen(EV_REPEAT, callback);
+    this._more().onRepeat = callback;
   }
   get onComplete(): TweenCallback | undefined {
-    return this._onComplete;
+    return this._x?.onComplete;
   }
   /** Called when the tween reaches its end (or its start when playing backwards), or on `finish()`. */
   set onComplete(callback: TweenCallback | undefined) {
-    this._onComplete = callback;
     this._listen(EV_COMPLETE, callback);
+    this._more().onComplete = callback;
+  }
+
+  private _more(): TweenExtras {
+    if (this._x === undefined) this._x = new TweenExtras();
+    return this._x;
   }
 
   private _listen(bit: number, callback: TweenCallback | undefined): void {
@@ -343,15 +352,16 @@ export class Tween {
    * one when the tween plays again. Created on first access only.
    */
   get finished(): Promise<Tween> {
-    if (this._finished === undefined) {
-      this._finished = new Promise<Tween>((resolve, reject) => {
-        this._resolve = resolve;
-        this._reject = reject;
+    const x = this._more();
+    if (x.finished === undefined) {
+      x.finished = new Promise<Tween>((resolve, reject) => {
+        x.resolve = resolve;
+        x.reject = reject;
       });
-      this._finished.catch(noop);
+      x.finished.catch(noop);
       if (this.playState === 'finished') this._settle(true);
     }
-    return this._finished;
+    return x.finished;
   }
 
   /**
@@ -379,7 +389,7 @@ export class Tween {
     const running = Number.isNaN(this._hold) && !Number.isNaN(this._start);
     if (running && !this._pendingPlay) return;
     if (!Number.isNaN(this._hold)) this._start = Number.NaN;
-    if (this._resolve === undefined && this._finished !== undefined) this._finished = undefined;
+    this._dropSettled();
     this._pendingPlay = true;
     this.scheduler._enqueuePending(this);
   }
@@ -452,11 +462,12 @@ export class Tween {
     this._started = false;
     this._iteration = Number.NaN;
     this._events = 0;
-    if (this._reject !== undefined) {
-      const reject = this._reject;
-      this._resolve = undefined;
-      this._reject = undefined;
-      this._finished = undefined;
+    const x = this._x;
+    if (x?.reject !== undefined) {
+      const reject = x.reject;
+      x.resolve = undefined;
+      x.reject = undefined;
+      x.finished = undefined;
       reject(abortError());
     }
   }
@@ -477,7 +488,7 @@ export class Tween {
     this._start = this.scheduler.time;
     this._iteration = Number.NaN;
     this._previous = Number.NaN;
-    if (this._resolve === undefined && this._finished !== undefined) this._finished = undefined;
+    this._dropSettled();
     this.scheduler._resample(this);
   }
 
@@ -516,28 +527,39 @@ export class Tween {
     }
     const current = this.currentTime;
     this._previous = current === null ? Number.NaN : current;
-    if (this._resolve === undefined && this._finished !== undefined) {
-      // Settled earlier; a tween that is no longer finished gets a fresh promise on access.
-      if (this.playState !== 'finished') this._finished = undefined;
+    // Settled earlier; a tween that is no longer finished gets a fresh promise on access.
+    const x = this._x;
+    if (x !== undefined && x.resolve === undefined && x.finished !== undefined) {
+      if (this.playState !== 'finished') x.finished = undefined;
     }
+  }
+
+  /** Forgets a settled `finished` promise (the next access makes a fresh one). */
+  private _dropSettled(): void {
+    const x = this._x;
+    if (x !== undefined && x.resolve === undefined) x.finished = undefined;
   }
 
   /** @internal Resolves (or rejects) the finished promise if one was handed out. */
   _settle(resolve: boolean): void {
-    const settle = resolve ? this._resolve : this._reject;
-    this._resolve = undefined;
-    this._reject = undefined;
+    const x = this._x;
+    if (x === undefined) return;
+    const settle = resolve ? x.resolve : x.reject;
+    x.resolve = undefined;
+    x.reject = undefined;
     if (settle) settle(this);
   }
 
   /** @internal Runs the queued callbacks of this tick, each guarded. */
   _dispatch(events: number): void {
     const scheduler = this.scheduler;
-    if (events & EV_START && this._onStart) scheduler._call(this._onStart, this);
-    if (events & EV_REPEAT && this._onRepeat) scheduler._call(this._onRepeat, this);
-    if (events & EV_UPDATE && this._onUpdate) scheduler._call(this._onUpdate, this);
+    const x = this._x;
+    if (x === undefined) return; // no callback and no promise
+    if (events & EV_START && x.onStart) scheduler._call(x.onStart, this);
+    if (events & EV_REPEAT && x.onRepeat) scheduler._call(x.onRepeat, this);
+    if (events & EV_UPDATE && x.onUpdate) scheduler._call(x.onUpdate, this);
     if (events & EV_COMPLETE) {
-      if (this._onComplete) scheduler._call(this._onComplete, this);
+      if (x.onComplete) scheduler._call(x.onComplete, this);
       if (this.playState === 'finished') this._settle(true);
     }
   }
@@ -871,6 +893,7 @@ export class Scheduler {
           tween._where = NOWHERE;
           this._resolvePending(tween, time);
           this._add(tween);
+          this._enter(tween);
         }
         pending.length = 0;
       }
@@ -916,8 +939,10 @@ export class Scheduler {
         const local = (time - (data[o + F_START] as number)) * (data[o + F_RATE] as number);
         // web-animations-1 §4.8–§4.10 in the active phase, spec rules (equal to computeTiming).
         const activeTime = local - (data[o + F_DELAY] as number);
+        const lo = data[o + F_LO] as number;
+        // At local = lo the phase is active playing forwards, before playing backwards.
         if (
-          local > (data[o + F_LO] as number) &&
+          (local > lo || (local === lo && (data[o + F_RATE] as number) > 0)) &&
           local < (data[o + F_HI] as number) &&
           activeTime < (data[o + F_ACTIVE_DURATION] as number)
         ) {
@@ -931,8 +956,24 @@ export class Scheduler {
           const reversed = d === 1 || (d > 1 && (iteration % 2 !== 0) === (d === 2));
           const progress = (easings[i] as BeforeFlagEasing)(reversed ? 1 - simple : simple, false);
           const target = targets[i] as Record<string, unknown> | null;
-          if (target !== null) {
-            target[keys[i] as string] =
+          let events = EV_UPDATE;
+          let inline = target !== null;
+          if (iteration !== data[o + F_ITERATION]) {
+            data[o + F_ITERATION] = iteration;
+            const tween = active[i] as Tween;
+            tween._iteration = iteration;
+            if (tween._started) events |= EV_REPEAT;
+            else {
+              // The first sample after a play: the effect's own `apply` captures the values
+              // it will restore on `cancel`.
+              tween._started = true;
+              tween._inEffect = true;
+              events |= EV_START;
+              inline = false;
+            }
+          }
+          if (inline) {
+            (target as Record<string, unknown>)[keys[i] as string] =
               (data[o + F_A] as number) * (1 - progress) + (data[o + F_B] as number) * progress;
           } else {
             const tween = active[i] as Tween;
@@ -948,12 +989,6 @@ export class Scheduler {
               continue;
             }
           }
-          let events = EV_UPDATE;
-          if (iteration !== data[o + F_ITERATION]) {
-            data[o + F_ITERATION] = iteration;
-            (active[i] as Tween)._iteration = iteration;
-            events |= EV_REPEAT;
-          }
           events &= flags >> 3;
           if (events !== 0) this._enqueue(active[i] as Tween, events);
           continue;
@@ -961,6 +996,35 @@ export class Scheduler {
       }
       if (this._sampleSlow(active[i] as Tween, time)) i--;
     }
+  }
+
+  /**
+   * A tween whose pending play just resolved: when it runs forwards, its row is filled now, so
+   * its first sample (in the active phase) already takes the fast path, which then queues
+   * `onStart` and lets the effect capture its underlying values. Otherwise (or outside the
+   * active phase, which the fast path checks itself) the full path samples it.
+   */
+  private _enter(tween: Tween): void {
+    if (
+      this._compat !== undefined ||
+      !(tween._rate > 0) ||
+      !Number.isNaN(tween._hold) ||
+      Number.isNaN(tween._start)
+    ) {
+      return;
+    }
+    const effect = tween._effect;
+    const key = effect instanceof KeyframeEffect ? effect.directKey() : undefined;
+    if (key !== undefined) {
+      const keyframes = effect as KeyframeEffect;
+      this._setFast(
+        tween,
+        keyframes.target as Record<string, unknown>,
+        key,
+        keyframes.directValue(0),
+        keyframes.directValue(1),
+      );
+    } else this._setFast(tween, null, '', 0, 0);
   }
 
   /** Copies a tween's timing into its struct-of-arrays row and turns its fast path on. */
@@ -1058,19 +1122,7 @@ export class Scheduler {
       this._remove(tween); // paused or held: nothing changes until a control call
       leaves = true;
     } else if (out.phase === 'active') {
-      if (this._compat === undefined) {
-        const effect = tween._effect;
-        const direct = effect instanceof KeyframeEffect ? effect.direct() : undefined;
-        if (direct !== undefined) {
-          this._setFast(
-            tween,
-            (effect as KeyframeEffect).target as Record<string, unknown>,
-            direct.key,
-            direct.values[0] as number,
-            direct.values[1] as number,
-          );
-        } else this._setFast(tween, null, '', 0, 0);
-      }
+      this._enter(tween);
     } else {
       // Before or after the active interval: nothing changes until a boundary.
       const timing = tween._effect.timing;
