@@ -18,49 +18,10 @@ const MAX_DEPTH = 30;
 /** An end speed below this fraction of the interval's mean speed counts as zero (cusp). */
 const ZERO_SPEED = 1e-6;
 /**
- * Initial intervals per unit of segment parameter, before adaptive halving: up to INITIAL for a
- * segment whose hodograph turns or changes length a lot (see `initialDensity`), down to 2 for a
- * nearly straight, nearly uniform one. Starting near the final count saves the refinement levels
- * above it (each costs 8–16 speed evaluations, the speed derivatives and an inverse).
+ * A failed check within this many tolerances accepts both halves unchecked: their inverse and
+ * length errors are O(h¹²), so halving divides the error by about 4096.
  */
-const INITIAL = 6;
-
-/**
- * How hard segment i is to invert, in [1/6, 1]: the spread of its hodograph control points,
- * (max|Qⱼ| − min|Qⱼ|)/max|Qⱼ| plus the angle between the first and the last over π/2, capped.
- */
-function initialDensity(f: Flat, i: number): number {
-  const n = f.deg[i];
-  if (n < 2) return 1 / 6;
-  const h = f.hod;
-  const o = f.hoff[i];
-  let lo = Number.POSITIVE_INFINITY;
-  let hi = 0;
-  for (let j = 0; j < n; j++) {
-    const x = h[o + 3 * j];
-    const y = h[o + 3 * j + 1];
-    const z = h[o + 3 * j + 2];
-    const v = Math.sqrt(x * x + y * y + z * z);
-    lo = Math.min(lo, v);
-    hi = Math.max(hi, v);
-  }
-  if (!(lo > 0)) return 1;
-  const e = o + 3 * (n - 1);
-  const dot = h[o] * h[e] + h[o + 1] * h[e + 1] + h[o + 2] * h[e + 2];
-  const cos = Math.max(
-    -1,
-    Math.min(
-      1,
-      dot /
-        Math.sqrt(
-          (h[o] * h[o] + h[o + 1] * h[o + 1] + h[o + 2] * h[o + 2]) *
-            (h[e] * h[e] + h[e + 1] * h[e + 1] + h[e + 2] * h[e + 2]),
-        ),
-    ),
-  );
-  const spread = (hi - lo) / hi + Math.acos(cos) / (0.5 * Math.PI);
-  return Math.max(1 / 6, Math.min(1, spread));
-}
+const LOOSE = 64;
 
 /**
  * A constant-speed parameterization: distance s ∈ [0, length] ↔ curve parameter.
@@ -95,173 +56,219 @@ export interface ArcLength<P extends Point> {
 /** Options of {@link arcLength}. */
 export interface ArcLengthOptions extends AccuracyOptions {}
 
-interface Builder {
+/** A build node: t, the speed's Taylor coefficients w₀…w₅ at t, then t(s)'s b₁…b₅. */
+const NODE = 12;
+
+/**
+ * The table under construction, one entry per interval (copied out at the end): start distance,
+ * 1/length, t₀, dt, segment, flag (0: polynomial inverse; 1, 2, 3: Newton, zero speed at the
+ * start, end or both) and K inverse coefficients.
+ */
+interface Rows {
   starts: number[];
   inv: number[];
   t0: number[];
   dt: number[];
-  coef: number[];
   seg: number[];
   flag: number[];
+  coef: number[];
 }
 
-const b1 = /*#__PURE__*/ zeros(3);
-const b2 = /*#__PURE__*/ zeros(3);
-const b3 = /*#__PURE__*/ zeros(3);
+/** The current segment's hodograph in power form, B′(t) = Σ eₖtᵏ (three numbers per term). */
+let pow = /*#__PURE__*/ zeros(18);
+/** Degree of `pow`. */
+let powDeg = 0;
+const q = /*#__PURE__*/ zeros(18);
+
+/** Loads segment i's hodograph into `pow`: eₖ = C(m, k)·ΔᵏQ₀ from its Bernstein points Qⱼ. */
+function loadSegment(f: Flat, i: number): void {
+  const m = Math.max(f.deg[i] - 1, 0);
+  if (pow.length < 3 * (m + 1)) pow = zeros(3 * (m + 1));
+  const h = f.hod;
+  const o = f.hoff[i];
+  for (let j = 0; j < 3 * (m + 1); j++) pow[j] = h[o + j];
+  // Forward differences in place: pow[k] = ΔᵏQ₀, then the binomial factor.
+  for (let k = 1; k <= m; k++) {
+    for (let j = m; j >= k; j--) {
+      for (let c = 0; c < 3; c++) pow[3 * j + c] -= pow[3 * j - 3 + c];
+    }
+  }
+  let binom = 1;
+  for (let k = 1; k <= m; k++) {
+    binom = (binom * (m - k + 1)) / k;
+    for (let c = 0; c < 3; c++) pow[3 * k + c] *= binom;
+  }
+  powDeg = m;
+}
 
 /**
- * Speed v = |B′| and its t-derivatives v′ = B′·B″/v and v″ = (|B″|² + B′·B‴)/v − (B′·B″)²/v³ of
- * segment i at t, written to out[o], out[o + 1], out[o + 2].
+ * Writes the build node at parameter t of the loaded segment into nd[o …]: t; the Taylor
+ * coefficients wₖ = v⁽ᵏ⁾/k! of the speed v = |B′| = √P (P = |B′|², whose Taylor coefficients are
+ * pₖ = Σ qᵢ·qₖ₋ᵢ with qᵢ those of B′), by the square-root recurrence
+ *   w₀ = √p₀,  wₖ = (pₖ − Σ₀<ⱼ<ₖ wⱼwₖ₋ⱼ) / (2w₀);
+ * then the Taylor coefficients b₁…b₅ of the inverse t(s), by reverting s − s₀ = Σ σₖhᵏ with
+ * σₖ = wₖ₋₁/k (Abramowitz & Stegun 3.6.25, with cₖ = σₖ/σ₁):
+ *   b₁ = 1/σ₁, b₂ = −c₂/σ₁², b₃ = (2c₂² − c₃)/σ₁³, b₄ = (5c₂c₃ − c₄ − 5c₂³)/σ₁⁴,
+ *   b₅ = (6c₂c₄ + 3c₃² + 14c₂⁴ − c₅ − 21c₂²c₃)/σ₁⁵.
+ * At a zero speed the b's are infinite; such nodes only bound intervals flagged for Newton.
  */
-function kinematics(f: Flat, i: number, t: number, out: number[], o: number): void {
-  const n = f.deg[i];
-  if (n === 3) {
-    // Cubic: B′ quadratic, B″ linear, B‴ constant, inline.
-    const h = f.hod;
-    const ho = f.hoff[i];
-    const r = f.hod2;
-    const ro = f.h2off[i];
-    const q = f.hod3;
-    const qo = f.h3off[i];
-    const s = 1 - t;
-    const a = s * s;
-    const b = 2 * s * t;
-    const c = t * t;
-    for (let k = 0; k < 3; k++) {
-      b1[k] = a * h[ho + k] + b * h[ho + 3 + k] + c * h[ho + 6 + k];
-      b2[k] = s * r[ro + k] + t * r[ro + 3 + k];
-      b3[k] = q[qo + k];
-    }
+function node(t: number, nd: number[], o: number): void {
+  let p0: number;
+  let p1: number;
+  let p2: number;
+  let p3: number;
+  let p4: number;
+  let p5 = 0;
+  const e = pow;
+  if (powDeg === 2) {
+    // Cubic: B′(t + h) = B′(t) + B″(t)·h + e₂h², so P is a quartic in h.
+    const x1 = e[3] + 2 * t * e[6];
+    const y1 = e[4] + 2 * t * e[7];
+    const z1 = e[5] + 2 * t * e[8];
+    const x0 = e[0] + t * (e[3] + t * e[6]);
+    const y0 = e[1] + t * (e[4] + t * e[7]);
+    const z0 = e[2] + t * (e[5] + t * e[8]);
+    p0 = x0 * x0 + y0 * y0 + z0 * z0;
+    p1 = 2 * (x0 * x1 + y0 * y1 + z0 * z1);
+    p2 = x1 * x1 + y1 * y1 + z1 * z1 + 2 * (x0 * e[6] + y0 * e[7] + z0 * e[8]);
+    p3 = 2 * (x1 * e[6] + y1 * e[7] + z1 * e[8]);
+    p4 = e[6] * e[6] + e[7] * e[7] + e[8] * e[8];
   } else {
-    evalFlat(f.hod, f.hoff[i], Math.max(n - 1, 0), t, b1);
-    evalFlat(f.hod2, f.h2off[i], Math.max(n - 2, 0), t, b2);
-    evalFlat(f.hod3, f.h3off[i], Math.max(n - 3, 0), t, b3);
+    const m = powDeg;
+    const top = Math.min(m, 5);
+    for (let j = 0; j < 3 * (m + 1); j++) q[j] = e[j];
+    for (let j = 3 * (m + 1); j < 18; j++) q[j] = 0;
+    // Taylor shift to t by repeated synthetic division; q[k] is final after pass k.
+    for (let k = 0; k <= top; k++) {
+      for (let j = m - 1; j >= k; j--) {
+        for (let c = 0; c < 3; c++) q[3 * j + c] += t * q[3 * j + 3 + c];
+      }
+    }
+    p0 = dot(0, 0);
+    p1 = 2 * dot(0, 1);
+    p2 = 2 * dot(0, 2) + dot(1, 1);
+    p3 = 2 * (dot(0, 3) + dot(1, 2));
+    p4 = 2 * (dot(0, 4) + dot(1, 3)) + dot(2, 2);
+    p5 = 2 * (dot(0, 5) + dot(1, 4) + dot(2, 3));
   }
-  const vv = b1[0] * b1[0] + b1[1] * b1[1] + b1[2] * b1[2];
-  const v = Math.sqrt(vv);
-  const d = b1[0] * b2[0] + b1[1] * b2[1] + b1[2] * b2[2];
-  const aa = b2[0] * b2[0] + b2[1] * b2[1] + b2[2] * b2[2];
-  const j = b1[0] * b3[0] + b1[1] * b3[1] + b1[2] * b3[2];
-  out[o] = v;
-  out[o + 1] = d / v;
-  out[o + 2] = (aa + j) / v - (d * d) / (vv * v);
+  const w0 = Math.sqrt(p0);
+  const h = 0.5 / w0;
+  const w1 = p1 * h;
+  const w2 = (p2 - w1 * w1) * h;
+  const w3 = (p3 - 2 * w1 * w2) * h;
+  const w4 = (p4 - 2 * w1 * w3 - w2 * w2) * h;
+  const w5 = (p5 - 2 * (w1 * w4 + w2 * w3)) * h;
+  nd[o] = t;
+  nd[o + 1] = w0;
+  nd[o + 2] = w1;
+  nd[o + 3] = w2;
+  nd[o + 4] = w3;
+  nd[o + 5] = w4;
+  nd[o + 6] = w5;
+  const r = 1 / w0;
+  const c2 = 0.5 * w1 * r;
+  const c3 = (w2 * r) / 3;
+  const c4 = 0.25 * w3 * r;
+  const c5 = 0.2 * w4 * r;
+  const c22 = c2 * c2;
+  const r2 = r * r;
+  nd[o + 7] = r;
+  nd[o + 8] = -c2 * r2;
+  nd[o + 9] = (2 * c22 - c3) * r2 * r;
+  nd[o + 10] = (5 * c2 * c3 - c4 - 5 * c22 * c2) * r2 * r2;
+  nd[o + 11] = (6 * c2 * c4 + 3 * c3 * c3 + 14 * c22 * c22 - c5 - 21 * c22 * c3) * r2 * r2 * r;
 }
 
-/** Number of stored inverse coefficients per interval (c1..c11; a septic leaves c8..c11 zero). */
+/** qᵢ·qⱼ of the shifted hodograph coefficients in `q`. */
+function dot(i: number, j: number): number {
+  const a = 3 * i;
+  const b = 3 * j;
+  return q[a] * q[b] + q[a + 1] * q[b + 1] + q[a + 2] * q[b + 2];
+}
+
+/** Weights αₖ = (6)ₖ₊₁ / ((12)ₖ₊₁·(k + 1)) of the two-point Hermite rule below (falling factorials). */
+const A0 = 1 / 2;
+const A1 = 5 / 44;
+const A2 = 1 / 33;
+const A3 = 1 / 132;
+const A4 = 1 / 660;
+const A5 = 1 / 5544;
+
+/**
+ * ∫ v between nodes a and b by the two-point Hermite (Obreshkov) rule on their speed Taylor
+ * coefficients, exact for degree 11: Σₖ αₖhᵏ⁺¹(wₖ(a) + (−1)ᵏwₖ(b)), h = t_b − t_a.
+ */
+function hermiteLength(nd: number[], a: number, b: number): number {
+  const h = nd[b] - nd[a];
+  return (
+    h *
+    (A0 * (nd[a + 1] + nd[b + 1]) +
+      h *
+        (A1 * (nd[a + 2] - nd[b + 2]) +
+          h *
+            (A2 * (nd[a + 3] + nd[b + 3]) +
+              h *
+                (A3 * (nd[a + 4] - nd[b + 4]) +
+                  h * (A4 * (nd[a + 5] + nd[b + 5]) + h * A5 * (nd[a + 6] - nd[b + 6]))))))
+  );
+}
+
+/** Number of stored inverse coefficients per interval (c1..c11). */
 const K = 11;
 
 /**
- * Coefficients c1..c7 of the septic Hermite τ(u) = Σ cₖuᵏ that inverts s(t) on one interval in
- * normalized units (u = (s − s₀)/ds, τ = (t − t₀)/dt): τ(0) = 0, τ(1) = 1, and its first three
- * derivatives match those of the exact inverse at both ends,
- *   t′(s) = 1/v,  t″(s) = −v′/v³,  t‴(s) = (3v′² − v·v″)/v⁵   (v and its t-derivatives),
- * scaled by ds/dt, ds²/dt and ds³/dt. Its error is O(ds⁸) and peaks near u = ½.
+ * Coefficients c1..c11 of the two-point Hermite τ(u) = Σ cₖuᵏ of degree 11 that inverts s(t) on
+ * the interval between nodes a and b, in normalized units u = (s − s_a)/W, τ = (t − t_a)/dt:
+ * τ and its first five derivatives match the inverse's at both ends (the node's bₖ scaled by
+ * Wᵏ/dt). Written τ = Tₐ(u) + u⁶·r(u), Tₐ the Taylor polynomial at 0 and r of degree 5 found
+ * from the Taylor coefficients at 1 by a triangular solve against (1 + x)⁶. Its error is O(W¹²)
+ * and peaks at u = ½.
  */
-function septic(
-  ds: number,
-  dt: number,
-  ka: number[],
-  oa: number,
-  kb: number[],
-  ob: number,
+function hermiteInverse(
+  nd: number[],
+  a: number,
+  b: number,
+  W: number,
   out: number[],
-) {
-  const va = ka[oa];
-  const vb = kb[ob];
-  const m0 = ds / (dt * va);
-  const m1 = ds / (dt * vb);
-  const a0 = (-(ds * ds) * ka[oa + 1]) / (dt * va * va * va);
-  const a1 = (-(ds * ds) * kb[ob + 1]) / (dt * vb * vb * vb);
-  const j0 =
-    (ds * ds * ds * (3 * ka[oa + 1] * ka[oa + 1] - va * ka[oa + 2])) /
-    (dt * (va * va * va * va * va));
-  const j1 =
-    (ds * ds * ds * (3 * kb[ob + 1] * kb[ob + 1] - vb * kb[ob + 2])) /
-    (dt * (vb * vb * vb * vb * vb));
-  const c1 = m0;
-  const c2 = 0.5 * a0;
-  const c3 = j0 / 6;
-  const A = 1 - c1 - c2 - c3;
-  const B = m1 - c1 - 2 * c2 - 3 * c3;
-  const C = a1 - 2 * c2 - 6 * c3;
-  const D = j1 - 6 * c3;
-  out[0] = c1;
-  out[1] = c2;
-  out[2] = c3;
-  out[3] = 35 * A - 15 * B + 2.5 * C - D / 6;
-  out[4] = -84 * A + 39 * B - 7 * C + 0.5 * D;
-  out[5] = 70 * A - 34 * B + 6.5 * C - 0.5 * D;
-  out[6] = -20 * A + 10 * B - 2 * C + D / 6;
-  for (let k = 7; k < K; k++) out[k] = 0;
-}
-
-/** Normalized inverse Taylor coefficients τ′, τ″/2, τ‴/6 at one node (see `septic`), into d[p …]. */
-function taylor(ds: number, dt: number, kv: number[], o: number, d: number[], p: number): void {
-  const v = kv[o];
-  const v1 = kv[o + 1];
-  d[p] = ds / (dt * v);
-  d[p + 1] = (-0.5 * ds * ds * v1) / (dt * v * v * v);
-  d[p + 2] = (ds * ds * ds * (3 * v1 * v1 - v * kv[o + 2])) / (6 * dt * (v * v * v * v * v));
-}
-
-const tay = /*#__PURE__*/ zeros(3);
-const pt = /*#__PURE__*/ zeros(8);
-
-/**
- * Coefficients c1..c11 of the degree-11 Hermite τ(u) through three nodes, u = 0, m, 1 with
- * τ = 0, tm, 1, matching the first three derivatives of the exact inverse at each:
- * τ = p + ω·q, where p is the two-node septic (`septic`, built with this ds), ω = u⁴(u − 1)⁴
- * vanishes to fourth order at both ends, and the cubic q makes the Taylor coefficients at m
- * match (q = (τ − p)/ω there, a triangular solve). Its error is O(ds¹²) and peaks near
- * u = ½ ∓ 1/(2√3).
- */
-function undecic(
-  ds: number,
-  dt: number,
-  m: number,
-  tm: number,
-  kin: number[],
-  ka: number,
-  km: number,
-  kb: number,
-  out: number[],
+  p: number,
 ): void {
-  septic(ds, dt, kin, ka, kin, kb, out);
-  taylor(ds, dt, kin, km, tay, 0);
-  // Taylor coefficients of p at m: repeated synthetic division of p = Σ out[k−1]·uᵏ.
-  pt[0] = 0;
-  for (let k = 0; k < 7; k++) pt[k + 1] = out[k];
-  for (let k = 0; k < 4; k++) for (let j = 6; j >= k; j--) pt[j] += m * pt[j + 1];
-  // Those of ω = g⁴ with g = u² − u: g(m) = G, g′(m) = G1, g″ = 2.
-  const G = m * m - m;
-  const G1 = 2 * m - 1;
-  const G2 = G * G;
-  const w0 = G2 * G2;
-  const w1 = 4 * G2 * G * G1;
-  const w2 = 6 * G2 * G1 * G1 + 4 * G2 * G;
-  const w3 = 4 * G * G1 * G1 * G1 + 12 * G2 * G1;
-  const e0 = tm - pt[0];
-  const e1 = tay[0] - pt[1];
-  const e2 = tay[1] - pt[2];
-  const e3 = tay[2] - pt[3];
-  const r = 1 / w0;
-  const q0 = e0 * r;
-  const q1 = (e1 - w1 * q0) * r;
-  const q2 = (e2 - w1 * q1 - w2 * q0) * r;
-  const q3 = (e3 - w1 * q2 - w2 * q1 - w3 * q0) * r;
-  // q in powers of u, then times ω = u⁴ − 4u⁵ + 6u⁶ − 4u⁷ + u⁸, added to p (out[k] is u^(k+1)).
-  const Q0 = q0 - m * (q1 - m * (q2 - m * q3));
-  const Q1 = q1 - m * (2 * q2 - 3 * m * q3);
-  const Q2 = q2 - 3 * m * q3;
-  const Q3 = q3;
-  out[3] += Q0;
-  out[4] += Q1 - 4 * Q0;
-  out[5] += Q2 - 4 * Q1 + 6 * Q0;
-  out[6] += Q3 - 4 * Q2 + 6 * Q1 - 4 * Q0;
-  out[7] = -4 * Q3 + 6 * Q2 - 4 * Q1 + Q0;
-  out[8] = 6 * Q3 - 4 * Q2 + Q1;
-  out[9] = -4 * Q3 + Q2;
-  out[10] = Q3;
+  const dt = nd[b] - nd[a];
+  const s1 = W / dt;
+  const s2 = s1 * W;
+  const s3 = s2 * W;
+  const s4 = s3 * W;
+  const s5 = s4 * W;
+  const a1 = nd[a + 7] * s1;
+  const a2 = nd[a + 8] * s2;
+  const a3 = nd[a + 9] * s3;
+  const a4 = nd[a + 10] * s4;
+  const a5 = nd[a + 11] * s5;
+  out[p + 0] = a1;
+  out[p + 1] = a2;
+  out[p + 2] = a3;
+  out[p + 3] = a4;
+  out[p + 4] = a5;
+  // Taylor coefficients at u = 1 of the target minus those of Tₐ.
+  const e0 = 1 - (a1 + a2 + a3 + a4 + a5);
+  const e1 = nd[b + 7] * s1 - (a1 + 2 * a2 + 3 * a3 + 4 * a4 + 5 * a5);
+  const e2 = nd[b + 8] * s2 - (a2 + 3 * a3 + 6 * a4 + 10 * a5);
+  const e3 = nd[b + 9] * s3 - (a3 + 4 * a4 + 10 * a5);
+  const e4 = nd[b + 10] * s4 - (a4 + 5 * a5);
+  const e5 = nd[b + 11] * s5 - a5;
+  // (1 + x)⁶·r(1 + x) has those coefficients: r's in powers of x = u − 1.
+  const r0 = e0;
+  const r1 = e1 - 6 * r0;
+  const r2 = e2 - 6 * r1 - 15 * r0;
+  const r3 = e3 - 6 * r2 - 15 * r1 - 20 * r0;
+  const r4 = e4 - 6 * r3 - 15 * r2 - 20 * r1 - 15 * r0;
+  const r5 = e5 - 6 * r4 - 15 * r3 - 20 * r2 - 15 * r1 - 6 * r0;
+  // Back to powers of u (a shift by −1).
+  out[p + 5] = r0 - r1 + r2 - r3 + r4 - r5;
+  out[p + 6] = r1 - 2 * r2 + 3 * r3 - 4 * r4 + 5 * r5;
+  out[p + 7] = r2 - 3 * r3 + 6 * r4 - 10 * r5;
+  out[p + 8] = r3 - 4 * r4 + 10 * r5;
+  out[p + 9] = r4 - 5 * r5;
+  out[p + 10] = r5;
 }
 
 function horner(c: ArrayLike<number>, k: number, u: number): number {
@@ -270,37 +277,27 @@ function horner(c: ArrayLike<number>, k: number, u: number): number {
   return u * p;
 }
 
-/** The two points where the three-node inverse's error peaks (u = ½ ∓ 1/(2√3)). */
-const U1 = 0.5 - 0.5 / Math.sqrt(3);
-const U3 = 0.5 + 0.5 / Math.sqrt(3);
-/** Try the three-node inverse only when the septic misses by at most this many tolerances. */
-const GATE = 1e4;
-/**
- * The halves' sum A + B is O(h⁹) accurate, so its error is about |A + B − W|/255: the three-node
- * path accepts |A + B − W| up to LOOSE × the length tolerance (its own checks measure with A + B).
- */
-const LOOSE = 64;
+/** Scratch stack of build nodes for `refine` (the build is synchronous, so one suffices). */
+let nodes = /*#__PURE__*/ zeros(NODE * (MAX_DEPTH + 8));
+/** Scratch rows of the table being built (the build is synchronous, so one set suffices). */
+const rows: Rows = /*#__PURE__*/ makeRows(64);
 
-const hc = /*#__PURE__*/ zeros(K);
-/** Scratch stack of end kinematics for `refine` (the build is synchronous, so one suffices). */
-const kin = /*#__PURE__*/ zeros(3 * (MAX_DEPTH + 4));
-
-function push(
-  b: Builder,
-  seg: number,
-  s0: number,
-  ds: number,
-  t0: number,
-  dt: number,
-  flag: number,
-) {
-  b.starts.push(s0);
-  b.inv.push(1 / ds);
-  b.t0.push(t0);
-  b.dt.push(dt);
-  b.seg.push(seg);
-  b.flag.push(flag);
-  for (let k = 0; k < K; k++) b.coef.push(flag === 0 ? hc[k] : k === 0 ? 1 : 0);
+function makeRows(n: number): Rows {
+  const seg: number[] = [];
+  const flag: number[] = [];
+  for (let k = 0; k < n; k++) {
+    seg.push(0);
+    flag.push(0);
+  }
+  return {
+    starts: zeros(n),
+    inv: zeros(n),
+    t0: zeros(n),
+    dt: zeros(n),
+    seg,
+    flag,
+    coef: zeros(K * n),
+  };
 }
 
 interface Refiner {
@@ -308,82 +305,110 @@ interface Refiner {
   i: number;
   relTol: number;
   invTol: number;
-  b: Builder;
-  /** Stack of end kinematics, three numbers per entry; `top` is the next free slot. */
-  kin: number[];
+  /** Rows written so far. */
+  n: number;
+  /** Next free node slot in `nodes`. */
   top: number;
 }
 
 /**
- * Refines [ta, tb] (whose GL4 length is W and whose end kinematics are at kin[ka], kin[kb]) and
- * appends its accepted intervals; returns the accepted length.
+ * Writes row r.n (not yet counted; its coefficients are written by the caller) and returns the
+ * offset of its coefficients in `rows.coef`.
  */
-function refine(
-  r: Refiner,
-  ta: number,
-  tb: number,
-  W: number,
-  ka: number,
-  kb: number,
-  s0: number,
-  depth: number,
-): number {
+function row(r: Refiner, s0: number, ds: number, t0: number, dt: number, flag: number): number {
+  const n = r.n;
+  if (n === rows.starts.length) {
+    const more = makeRows(n);
+    rows.starts.push(...more.starts);
+    rows.inv.push(...more.inv);
+    rows.t0.push(...more.t0);
+    rows.dt.push(...more.dt);
+    rows.seg.push(...more.seg);
+    rows.flag.push(...more.flag);
+    rows.coef.push(...more.coef);
+  }
+  rows.starts[n] = s0;
+  rows.inv[n] = 1 / ds;
+  rows.t0[n] = t0;
+  rows.dt[n] = dt;
+  rows.seg[n] = r.i;
+  rows.flag[n] = flag;
+  return K * n;
+}
+
+/** Appends a Newton row (identity coefficients). */
+function newtonRow(r: Refiner, s0: number, ds: number, t0: number, dt: number, flag: number) {
+  const o = row(r, s0, ds, t0, dt, flag);
+  const c = rows.coef;
+  c[o] = 1;
+  for (let k = 1; k < K; k++) c[o + k] = 0;
+  r.n++;
+}
+
+/**
+ * Refines the interval between nodes a and b (length W) and appends its accepted intervals;
+ * returns the accepted length.
+ */
+function refine(r: Refiner, a: number, b: number, W: number, s0: number, depth: number): number {
   if (!(W > 0)) return 0;
-  const { f, i, kin } = r;
+  const nd = nodes;
+  const ta = nd[a];
+  const tb = nd[b];
   const dt = tb - ta;
-  const zeroA = kin[ka] * dt <= ZERO_SPEED * W;
-  const zeroB = kin[kb] * dt <= ZERO_SPEED * W;
-  let split = 0.5 * (ta + tb);
-  let hermiteOk = false;
-  if (!zeroA && !zeroB) {
-    septic(W, dt, kin, ka, kin, kb, hc);
-    const tg = ta + dt * horner(hc, 0, 0.5);
-    // Split where the inverse puts the middle distance: the two halves then serve both as the
-    // accuracy check and as the children's lengths.
-    if (tg > ta + 0.125 * dt && tg < tb - 0.125 * dt) {
-      split = tg;
-      hermiteOk = true;
+  const zeroA = nd[a + 1] * dt <= ZERO_SPEED * W;
+  const zeroB = nd[b + 1] * dt <= ZERO_SPEED * W;
+  const c = r.top;
+  r.top += NODE;
+  const o = row(r, s0, W, ta, dt, 0);
+  const coef = rows.coef;
+  let A: number;
+  let B: number;
+  if (zeroA || zeroB) {
+    // Next to a zero speed the Taylor data blow up: lengths by Gauss–Legendre, Newton at query.
+    const tc = 0.5 * (ta + tb);
+    A = gl4(r.f, r.i, ta, tc);
+    B = gl4(r.f, r.i, tc, tb);
+    if (Math.abs(A + B - W) <= r.relTol * W || depth >= MAX_DEPTH) {
+      r.top = c;
+      newtonRow(r, s0, A + B, ta, dt, zeroA && !zeroB ? 1 : zeroB && !zeroA ? 2 : 3);
+      return A + B;
     }
-  }
-  const A = gl4(f, i, ta, split);
-  const B = gl4(f, i, split, tb);
-  const ds = A + B;
-  const lengthOk = Math.abs(ds - W) <= r.relTol * W;
-  const inverseOk = hermiteOk && Math.abs(A - B) <= 2 * r.invTol;
-  if ((lengthOk && (inverseOk || zeroA || zeroB)) || depth >= MAX_DEPTH) {
-    let flag = 0;
-    if (!inverseOk) flag = zeroA && !zeroB ? 1 : zeroB && !zeroA ? 2 : 3;
-    // The inverse was built with W for ds; |ds − W| ≤ accuracy/2 × W changes it by far less than
-    // the tolerance, so it is kept (u is normalized by the accepted ds).
-    push(r.b, i, s0, ds, ta, dt, flag);
-    return ds;
-  }
-  const km = r.top;
-  r.top += 3;
-  kinematics(f, i, split, kin, km);
-  if (
-    hermiteOk &&
-    Math.abs(ds - W) <= LOOSE * r.relTol * W &&
-    Math.abs(A - B) <= GATE * 2 * r.invTol
-  ) {
-    // One level up from the septic's leaves: a degree-11 inverse through the middle pair
-    // (A, split) too, checked where its error peaks.
-    undecic(ds, dt, A / ds, (split - ta) / dt, kin, ka, km, kb, hc);
-    const q1 = horner(hc, 0, U1);
-    const q3 = horner(hc, 0, U3);
-    if (q1 > 0 && q1 < q3 && q3 < 1) {
-      const e1 = gl4(f, i, ta, ta + dt * q1) - U1 * ds;
-      const e3 = gl4(f, i, ta + dt * q3, tb) - (1 - U3) * ds;
-      if (Math.abs(e1) <= r.invTol && Math.abs(e3) <= r.invTol) {
-        r.top = km;
-        push(r.b, i, s0, ds, ta, dt, 0);
-        return ds;
+    node(tc, nd, c);
+  } else {
+    hermiteInverse(nd, a, b, W, coef, o);
+    // Check where the inverse puts the middle distance (its error peaks there).
+    let tc = ta + dt * horner(coef, o, 0.5);
+    if (!(tc > ta + 0.125 * dt && tc < tb - 0.125 * dt)) tc = 0.5 * (ta + tb);
+    node(tc, nd, c);
+    A = hermiteLength(nd, a, c);
+    B = hermiteLength(nd, c, b);
+    const lengthErr = Math.abs(A + B - W) / (r.relTol * W);
+    const invErr = Math.abs(A - B) / (2 * r.invTol);
+    if ((lengthErr <= 1 && invErr <= 1) || depth >= MAX_DEPTH) {
+      r.top = c;
+      if (lengthErr <= 1 && invErr <= 1) {
+        rows.inv[r.n] = 1 / (A + B);
+        r.n++;
+        return A + B;
       }
+      const L = gl4(r.f, r.i, ta, tb);
+      newtonRow(r, s0, L, ta, dt, 3);
+      return L;
+    }
+    if (lengthErr <= LOOSE && invErr <= LOOSE) {
+      r.top = c;
+      const left = row(r, s0, A, ta, tc - ta, 0);
+      hermiteInverse(nd, a, c, A, rows.coef, left);
+      r.n++;
+      const right = row(r, s0 + A, B, tc, tb - tc, 0);
+      hermiteInverse(nd, c, b, B, rows.coef, right);
+      r.n++;
+      return A + B;
     }
   }
-  const left = refine(r, ta, split, A, ka, km, s0, depth + 1);
-  const right = refine(r, split, tb, B, km, kb, s0 + left, depth + 1);
-  r.top = km;
+  const left = refine(r, a, c, A, s0, depth + 1);
+  const right = refine(r, c, b, B, s0 + left, depth + 1);
+  r.top = c;
   return left + right;
 }
 
@@ -393,38 +418,13 @@ const X2 = GL4.x[3];
 const W1 = GL4.w[2];
 const W2 = GL4.w[3];
 
-/** ∫ₐᵇ |B′| over segment i by 4-point Gauss–Legendre (the table's workhorse). */
+/** ∫ₐᵇ |B′| over segment i by 4-point Gauss–Legendre (cusp intervals and queries). */
 function gl4(f: Flat, i: number, a: number, b: number): number {
   const h = 0.5 * (b - a);
   const m = 0.5 * (a + b);
   const hod = f.hod;
   const o = f.hoff[i];
   const d = Math.max(f.deg[i] - 1, 0);
-  if (d === 2) {
-    // Cubic segment: the quadratic hodograph inline (Bernstein form, as in speedAt).
-    const x0 = hod[o];
-    const y0 = hod[o + 1];
-    const z0 = hod[o + 2];
-    const x1 = hod[o + 3];
-    const y1 = hod[o + 4];
-    const z1 = hod[o + 5];
-    const x2 = hod[o + 6];
-    const y2 = hod[o + 7];
-    const z2 = hod[o + 8];
-    let sum = 0;
-    for (let k = 0; k < 4; k++) {
-      const t = m + h * (k === 0 ? -X1 : k === 1 ? X1 : k === 2 ? -X2 : X2);
-      const s = 1 - t;
-      const p = s * s;
-      const q = 2 * s * t;
-      const r = t * t;
-      const x = p * x0 + q * x1 + r * x2;
-      const y = p * y0 + q * y1 + r * y2;
-      const z = p * z0 + q * z1 + r * z2;
-      sum += (k < 2 ? W1 : W2) * Math.sqrt(x * x + y * y + z * z);
-    }
-    return h * sum;
-  }
   return (
     h *
     (W1 * (speedAt(hod, o, d, m - h * X1) + speedAt(hod, o, d, m + h * X1)) +
@@ -435,22 +435,26 @@ function gl4(f: Flat, i: number, a: number, b: number): number {
 /**
  * Builds, once, a constant-speed parameterization of a Bézier curve (any degree) or a path.
  *
- * Method: each segment is cut where its speed is stationary (cusps and collapsed handles land on
- * interval boundaries, as do segment joins), and each piece is halved adaptively until, on every
- * interval, (1) 4-point Gauss–Legendre over the whole and over two halves agree to
- * `accuracy`/2 relative, and (2) a septic Hermite inverse t(s), built from the speed and its
- * first two t-derivatives at the interval's ends (see `septic`), maps the interval's middle
- * distance to within `accuracy`/2 × (segment length) of it (its error peaks there). An interval
- * whose septic misses but whose halves' length is good instead gets the degree-11 inverse through
- * the middle pair too (see `undecic`), checked the same way at its two error peaks; it passes at
- * about twice the septic's interval width, which halves the table. `pointAt` then costs a bucket
- * lookup, a degree-11 Horner step and one evaluation, with no root finding.
- * Intervals next to a zero speed (where the inverse has an infinite slope) are marked, and there
- * `tAt` runs Newton's method on s(t) kept inside the interval, with a bisection fallback.
+ * Method: a segment whose speed may vanish is cut where its speed is stationary (cusps and
+ * collapsed handles land on interval boundaries, as do segment joins; see `pieces`), and each
+ * piece is halved adaptively. At every
+ * interval end (a node) the speed's Taylor coefficients to fifth order come from the hodograph
+ * (a square-root series), and from them those of the inverse t(s) (series reversion). Between
+ * two nodes the length is the two-point Hermite rule on the speed data (exact for degree 11)
+ * and t(s) the two-point Hermite interpolant of degree 11 (`hermiteInverse`). An interval is
+ * accepted when, at a new node where the inverse puts the middle distance, (1) the halves'
+ * lengths add up to the whole to `accuracy`/2 relative and (2) the middle distance is within
+ * `accuracy`/2 × (segment length) of half the whole (the inverse's error peaks there); within 64×
+ * of both, the two halves are accepted unchecked (halving divides both errors by about 4096).
+ * No quadrature sums and no root finding: each node costs one square root. `pointAt` then costs
+ * a bucket lookup, a degree-11 Horner step and one evaluation.
+ * Intervals next to a zero speed (where the inverse has an infinite slope) get their lengths by
+ * 4-point Gauss–Legendre and are marked, and there `tAt` runs Newton's method on s(t) kept
+ * inside the interval, with a bisection fallback.
  *
  * Accuracy: along-path error |s(tAt(s)) − s| ≤ `accuracy` × length, relative (default 1e-8;
- * measured 0.3–5e-9 × length on the test cubics, 1.4e-10 on a 50-point road).
- * Cost: 3–11 intervals per cubic segment at the default (a few µs to build, see bench/bezier.md);
+ * measured 1.5–3.3e-9 × length on the test cubics, 1.9e-10 on a 50-point road).
+ * Cost: 2–16 intervals per cubic segment at the default (see bench/bezier.md);
  * `accuracy: 1e-6` builds fewer for tables rebuilt every frame.
  * Throws TypeError/RangeError for a bad curve, path or accuracy.
  */
@@ -460,50 +464,85 @@ export function arcLength<P extends Point>(
 ): ArcLength<P> {
   const accuracy = readAccuracy('arcLength', options, DEFAULT_ARC_ACCURACY);
   const f = toFlat('arcLength', 'input', input);
-  const b: Builder = { starts: [], inv: [], t0: [], dt: [], coef: [], seg: [], flag: [] };
   const segS = zeros(f.count + 1);
   const segFirst = zeros(f.count + 1);
+  const r: Refiner = { f, i: 0, relTol: 0.5 * accuracy, invTol: 0, n: 0, top: 2 * NODE };
   let total = 0;
   for (let i = 0; i < f.count; i++) {
     segS[i] = total;
-    segFirst[i] = b.starts.length;
-    const breaks = speedBreaks(f, i);
-    const density = initialDensity(f, i);
-    const cuts: number[] = [];
-    for (let k = 0; k + 1 < breaks.length; k++) {
-      const a = breaks[k];
-      const e = breaks[k + 1];
-      const pieces = Math.max(1, Math.round(density * INITIAL * (e - a)));
-      for (let j = 0; j < pieces; j++) cuts.push(a + ((e - a) * j) / pieces);
-    }
-    cuts.push(1);
-    const wholes: number[] = [];
+    segFirst[i] = r.n;
+    loadSegment(f, i);
+    const nb = pieces(f, i);
+    if (nodes.length < NODE * (nb + MAX_DEPTH + 2)) nodes = zeros(NODE * (nb + MAX_DEPTH + 2));
+    const nd = nodes;
+    for (let k = 0; k < nb; k++) node(brk[k], nd, NODE * k);
+    // A rough segment length for the inverse tolerance.
     let rough = 0;
-    for (let k = 0; k + 1 < cuts.length; k++) {
-      const w = gl4(f, i, cuts[k], cuts[k + 1]);
-      wholes.push(w);
-      rough += w;
-    }
-    const r: Refiner = {
-      f,
-      i,
-      relTol: 0.5 * accuracy,
-      invTol: 0.5 * accuracy * rough,
-      b,
-      kin,
-      top: 6,
-    };
-    kinematics(f, i, cuts[0], kin, 0);
-    for (let k = 0; k + 1 < cuts.length; k++) {
-      // Slots 0 and 3 hold this cut's start and end; refinement pushes above them.
-      kinematics(f, i, cuts[k + 1], kin, 3);
-      total += refine(r, cuts[k], cuts[k + 1], wholes[k], 0, 3, total, 0);
-      for (let j = 0; j < 3; j++) kin[j] = kin[3 + j];
+    for (let k = 0; k + 1 < nb; k++) rough += pieceLength(f, i, NODE * k);
+    r.i = i;
+    r.invTol = 0.5 * accuracy * rough;
+    r.top = NODE * nb;
+    for (let k = 0; k + 1 < nb; k++) {
+      total += refine(r, NODE * k, NODE * (k + 1), pieceLength(f, i, NODE * k), total, 0);
     }
   }
   segS[f.count] = total;
-  segFirst[f.count] = b.starts.length;
-  return new ArcTable<P>(f, b, total, segS, segFirst, accuracy);
+  segFirst[f.count] = r.n;
+  const n = r.n;
+  const table: Rows = {
+    starts: rows.starts.slice(0, n),
+    inv: rows.inv.slice(0, n),
+    t0: rows.t0.slice(0, n),
+    dt: rows.dt.slice(0, n),
+    seg: rows.seg.slice(0, n),
+    flag: rows.flag.slice(0, n),
+    coef: rows.coef.slice(0, K * n),
+  };
+  return new ArcTable<P>(f, table, total, segS, segFirst, accuracy);
+}
+
+/** Length between the nodes at a and a + NODE: the Hermite rule, or GL4 next to a zero speed. */
+function pieceLength(f: Flat, i: number, a: number): number {
+  const nd = nodes;
+  const b = a + NODE;
+  const W = hermiteLength(nd, a, b);
+  const dt = nd[b] - nd[a];
+  if (W > 0 && nd[a + 1] * dt > ZERO_SPEED * W && nd[b + 1] * dt > ZERO_SPEED * W) return W;
+  return gl4(f, i, nd[a], nd[b]);
+}
+
+/** Piece boundaries of the current segment (see `pieces`). */
+let brk: number[] = [0, 1];
+
+/**
+ * Writes the piece boundaries of segment i (loaded in `pow`) into `brk` and returns their count:
+ * 0 and 1 when its speed cannot vanish (every hodograph control point Qⱼ strictly on the side of
+ * d = ΣQⱼ, so B′·d > 0 throughout), else also every stationary point of the speed
+ * (`speedBreaks`), so that cusps and collapsed handles land on interval boundaries.
+ */
+function pieces(f: Flat, i: number): number {
+  const m = powDeg;
+  const h = f.hod;
+  const o = f.hoff[i];
+  let dx = 0;
+  let dy = 0;
+  let dz = 0;
+  for (let j = 0; j <= m; j++) {
+    dx += h[o + 3 * j];
+    dy += h[o + 3 * j + 1];
+    dz += h[o + 3 * j + 2];
+  }
+  let clear = true;
+  for (let j = 0; j <= m && clear; j++) {
+    clear = h[o + 3 * j] * dx + h[o + 3 * j + 1] * dy + h[o + 3 * j + 2] * dz > 0;
+  }
+  if (clear) {
+    brk[0] = 0;
+    brk[1] = 1;
+    return 2;
+  }
+  brk = speedBreaks(f, i);
+  return brk.length;
 }
 
 const p3 = /*#__PURE__*/ zeros(3);
@@ -532,14 +571,7 @@ class ArcTable<P extends Point> implements ArcLength<P> {
   #locSeg = 0;
   #locT = 0;
 
-  constructor(
-    f: Flat,
-    b: Builder,
-    L: number,
-    segS: number[],
-    segFirst: number[],
-    accuracy: number,
-  ) {
+  constructor(f: Flat, b: Rows, L: number, segS: number[], segFirst: number[], accuracy: number) {
     const N = b.starts.length;
     this.length = L;
     this.segments = f.count;

@@ -22,9 +22,6 @@ export interface Flat {
   /** Offset of each segment's second hodograph in `hod2` (degree deg − 2, one zero point if < 0). */
   readonly h2off: number[];
   readonly hod2: number[];
-  /** Offset of each segment's third hodograph in `hod3` (degree deg − 3, one zero point if < 0). */
-  readonly h3off: number[];
-  readonly hod3: number[];
 }
 
 /** Is the value a path (an object with a `segments` array) rather than a curve (an array)? */
@@ -54,7 +51,6 @@ export function toFlat(fn: string, param: string, input: unknown): Flat {
   let points = 0;
   let hpoints = 0;
   let h2points = 0;
-  let h3points = 0;
   for (let i = 0; i < curves.length; i++) {
     const name = curves.length === 1 && Array.isArray(input) ? param : `${param}.segments[${i}]`;
     const d = curveDimension(fn, name, curves[i], 1);
@@ -64,7 +60,6 @@ export function toFlat(fn: string, param: string, input: unknown): Flat {
     points += n;
     hpoints += Math.max(n - 1, 1);
     h2points += Math.max(n - 2, 1);
-    h3points += Math.max(n - 3, 1);
   }
   const count = curves.length;
   const deg = zeros(count);
@@ -74,12 +69,9 @@ export function toFlat(fn: string, param: string, input: unknown): Flat {
   const ctrl = zeros(3 * points);
   const hod = zeros(3 * hpoints);
   const hod2 = zeros(3 * h2points);
-  const h3off = zeros(count);
-  const hod3 = zeros(3 * h3points);
   let o = 0;
   let ho = 0;
   let h2o = 0;
-  let h3o = 0;
   for (let i = 0; i < count; i++) {
     const c = curves[i];
     const n = c.length - 1;
@@ -87,7 +79,6 @@ export function toFlat(fn: string, param: string, input: unknown): Flat {
     off[i] = o;
     hoff[i] = ho;
     h2off[i] = h2o;
-    h3off[i] = h3o;
     for (let j = 0; j <= n; j++) {
       const p = c[j];
       ctrl[o + 3 * j] = p.x;
@@ -103,15 +94,9 @@ export function toFlat(fn: string, param: string, input: unknown): Flat {
         hod2[h2o + 3 * j + k] = (n - 1) * (hod[ho + 3 * j + 3 + k] - hod[ho + 3 * j + k]);
       }
     }
-    for (let j = 0; j < n - 2; j++) {
-      for (let k = 0; k < 3; k++) {
-        hod3[h3o + 3 * j + k] = (n - 2) * (hod2[h2o + 3 * j + 3 + k] - hod2[h2o + 3 * j + k]);
-      }
-    }
     o += 3 * (n + 1);
     ho += 3 * Math.max(n, 1);
     h2o += 3 * Math.max(n - 1, 1);
-    h3o += 3 * Math.max(n - 2, 1);
   }
-  return { dim, count, closed, deg, off, ctrl, hoff, hod, h2off, hod2, h3off, hod3 };
+  return { dim, count, closed, deg, off, ctrl, hoff, hod, h2off, hod2 };
 }
