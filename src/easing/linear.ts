@@ -80,20 +80,19 @@ function fillIn(stops: readonly RawStop[], end: number): LinearPoint[] {
 
 /**
  * Index of point A for input x (spec "linear easing function output", steps 2 and 3): the last
- * point whose input is ≤ x (found as Chromium does, by upper bound of `scale · x < input`), or 0,
- * stepped back by one when it is the last point.
+ * point whose input is ≤ x (found as Chromium does, by upper bound of `100·x < input` on the
+ * percent inputs), or 0, stepped back by one when it is the last point.
  */
-function segment(inputs: Float64Array, scale: number, x: number): number {
+function segment(percent: Float64Array, x: number): number {
   let lo = 0;
-  let hi = inputs.length;
-  const sx = scale * x;
+  let hi = percent.length;
+  const px = 100 * x;
   while (lo < hi) {
     const mid = (lo + hi) >>> 1;
-    if (sx < (inputs[mid] as number)) hi = mid;
+    if (px < (percent[mid] as number)) hi = mid;
     else lo = mid + 1;
   }
-  const a = lo === inputs.length ? lo - 2 : lo - 1;
-  return Math.max(a, 0);
+  return Math.max(lo === percent.length ? lo - 2 : lo - 1, 0);
 }
 
 /**
@@ -107,59 +106,35 @@ function build(
   percent: readonly LinearPoint[],
   compat: 'chromium' | undefined,
 ): EasingFunction {
-  const n = progress.length;
-  const out = new Float64Array(n);
-  const pin = new Float64Array(n);
-  const fin = new Float64Array(n);
-  for (let k = 0; k < n; k++) {
-    const p = progress[k] as LinearPoint;
-    out[k] = p.output;
-    fin[k] = p.input;
-    pin[k] = (percent[k] as LinearPoint).input;
-  }
-  let easing: EasingFunction;
-  let slope: EasingFunction;
-  if (compat === 'chromium') {
-    // Chromium: inputs kept in percent, divided by 100 per call.
-    easing = (x) => {
-      const a = segment(pin, 100, x);
-      const ia = pin[a] as number;
-      const ib = pin[a + 1] as number;
-      const ob = out[a + 1] as number;
-      if (ia === ib) return ob;
-      const oa = out[a] as number;
-      return oa + ((x - ia / 100) / ((ib - ia) / 100)) * (ob - oa);
-    };
-    slope = (x) => {
-      const a = segment(pin, 100, x);
-      const ia = pin[a] as number;
-      const ib = pin[a + 1] as number;
-      return ia === ib ? 0 : ((out[a + 1] as number) - (out[a] as number)) / ((ib - ia) / 100);
-    };
-  } else {
-    easing = (x) => {
-      const a = segment(pin, 100, x);
-      const ia = fin[a] as number;
-      const ib = fin[a + 1] as number;
-      const ob = out[a + 1] as number;
-      if (pin[a] === pin[a + 1] || ia === ib) return ob;
-      const oa = out[a] as number;
-      const t = (x - ia) / (ib - ia);
-      const d = ob - oa;
-      // From the nearer end: exact at both points, exact on flat segments and extensions.
-      // Outputs near ±MAX_VALUE can overflow d; the weighted form stays finite inside.
-      if (!Number.isFinite(d)) return oa * (1 - t) + ob * t;
-      return t <= 0.5 ? oa + t * d : ob - (1 - t) * d;
-    };
-    slope = (x) => {
-      const a = segment(pin, 100, x);
-      const ia = fin[a] as number;
-      const ib = fin[a + 1] as number;
-      return pin[a] === pin[a + 1] || ia === ib
-        ? 0
-        : ((out[a + 1] as number) - (out[a] as number)) / (ib - ia);
-    };
-  }
+  const chromium = compat === 'chromium';
+  const out = Float64Array.from(progress, (p) => p.output);
+  const fin = Float64Array.from(progress, (p) => p.input);
+  const pin = Float64Array.from(percent, (p) => p.input);
+  /** Whether segment a has no width: its output is then point B's, its slope 0. */
+  const flat = (a: number): boolean =>
+    pin[a] === pin[a + 1] || (!chromium && fin[a] === fin[a + 1]);
+  /** The width of segment a: Chromium divides its percent inputs by 100 per call. */
+  const width = (a: number): number =>
+    chromium
+      ? ((pin[a + 1] as number) - (pin[a] as number)) / 100
+      : (fin[a + 1] as number) - (fin[a] as number);
+  const easing = (x: number): number => {
+    const a = segment(pin, x);
+    const oa = out[a] as number;
+    const ob = out[a + 1] as number;
+    if (flat(a)) return ob;
+    if (chromium) return oa + ((x - (pin[a] as number) / 100) / width(a)) * (ob - oa);
+    const t = (x - (fin[a] as number)) / width(a);
+    const d = ob - oa;
+    // From the nearer end: exact at both points, exact on flat segments and extensions.
+    // Outputs near ±MAX_VALUE can overflow d; the weighted form stays finite inside.
+    if (!Number.isFinite(d)) return oa * (1 - t) + ob * t;
+    return t <= 0.5 ? oa + t * d : ob - (1 - t) * d;
+  };
+  const slope = (x: number): number => {
+    const a = segment(pin, x);
+    return flat(a) ? 0 : ((out[a + 1] as number) - (out[a] as number)) / width(a);
+  };
   // Keep the percent points only where input·100 would not reproduce them (parsed CSS).
   if (percent.some((p, k) => p.input !== (progress[k] as LinearPoint).input * 100)) {
     percentPoints.set(easing, percent);
