@@ -90,7 +90,10 @@ function gsapContender(): Contender {
     setup(objects) {
       gsap.updateRoot(T0 / 1000);
       tweens = objects.map((o) => gsap.to(o, { x: 100, duration: DURATION / 1000, ease }));
-      gsap.updateRoot(T0 / 1000);
+      // A root render at an unchanged time renders nothing: GSAP initialises a tween (reads
+      // its start value, builds its PropTween) and writes it on the first frame after its
+      // start, so that frame is 1 µs later (the values then are T0's to within 1e-9).
+      gsap.updateRoot((T0 + 0.001) / 1000);
     },
     frame(t) {
       gsap.updateRoot(t / 1000);
@@ -217,6 +220,8 @@ interface Result {
   /** create + first frame again after warm-up, best of 5 rounds. */
   warm: number;
   error: number;
+  /** heapUsed after teardown and a full GC, minus before setup (MB): what the contender keeps. */
+  kept: number;
 }
 
 function targetClass(): new () => { x: number } {
@@ -242,6 +247,7 @@ function measure(c: Contender, n: number): Result {
   const Target = targetClass();
   const objects = makeObjects(n, Target);
   gc();
+  const base = process.memoryUsage().heapUsed;
   const c0 = now();
   c.setup(objects);
   const create = ((now() - c0) * 1e6) / n;
@@ -291,7 +297,9 @@ function measure(c: Contender, n: number): Result {
     warm = Math.min(warm, ((now() - w0) * 1e6) / n);
     c.teardown();
   }
-  return { ns: (best * 1e6) / n, bytes, create, warm, error };
+  gc();
+  const kept = (process.memoryUsage().heapUsed - base) / 1e6;
+  return { ns: (best * 1e6) / n, bytes, create, warm, error, kept };
 }
 
 function batchVsFloor(n: number): { batch: number; floor: number; error: number } {
@@ -366,7 +374,7 @@ for (const n of [1_000, 10_000, 100_000]) {
       // Motion needs ~10 ms per 10^4 tweens per frame; at 10^5 it is run on request only.
       rows.push([
         c.name,
-        { ns: Number.NaN, bytes: '-', create: Number.NaN, warm: Number.NaN, error: 0 },
+        { ns: Number.NaN, bytes: '-', create: Number.NaN, warm: Number.NaN, error: 0, kept: 0 },
       ]);
       continue;
     }
@@ -380,13 +388,13 @@ for (const n of [1_000, 10_000, 100_000]) {
   const gsapWarm = gsapRow?.warm ?? Number.NaN;
   console.log(`\nN = ${n}`);
   console.log(
-    '| contender | ns / tween / frame | × casteljau | bytes / frame | create + first frame, cold (ns / tween) | warm, best of 5 | max |error| |',
+    '| contender | ns / tween / frame | × casteljau | bytes / frame | create + first frame, cold (ns / tween) | warm, best of 5 | max |error| | heap kept after teardown (MB) |',
   );
-  console.log('|---|---:|---:|---:|---:|---:|---:|');
+  console.log('|---|---:|---:|---:|---:|---:|---:|---:|');
   for (const [name, r] of rows) {
     const ratio = ours ? r.ns / ours.ns : Number.NaN;
     console.log(
-      `| ${name} | ${fmt(r.ns)} | ${fmt(ratio, 2)} | ${r.bytes} | ${fmt(r.create)} | ${fmt(r.warm)} | ${r.error.toExponential(1)} |`,
+      `| ${name} | ${fmt(r.ns)} | ${fmt(ratio, 2)} | ${r.bytes} | ${fmt(r.create)} | ${fmt(r.warm)} | ${r.error.toExponential(1)} | ${r.kept.toFixed(1)} |`,
     );
   }
   if (ours) {

@@ -444,6 +444,97 @@ describe('Web Animations controls', () => {
   });
 });
 
+describe('the first sample of a new tween', () => {
+  it('is exact at local time 0 and queues onStart once, then onUpdate every tick', () => {
+    const s = new Scheduler();
+    const o = { x: 5 };
+    const log: string[] = [];
+    const tween = s.animate(
+      o,
+      { x: [10, 110] },
+      {
+        duration: 1000,
+        easing: quad,
+        onStart: () => log.push(`start@${s.time}:${o.x}`),
+        onUpdate: () => log.push(`update@${s.time}:${o.x}`),
+      },
+    );
+    s.tick(100);
+    expect(tween.startTime).toBe(100);
+    expect(o.x).toBe(10);
+    s.tick(350);
+    expect(o.x).toBe(lerp(10, 110, quad(0.25)));
+    expect(log).toEqual([
+      'start@100:10',
+      'update@100:10',
+      `update@350:${lerp(10, 110, quad(0.25))}`,
+    ]);
+  });
+
+  it('captures the underlying value at its first write, not at creation', () => {
+    const s = new Scheduler();
+    const o = { x: 1 };
+    const tween = s.animate(o, { x: [0, 100] }, 1000);
+    o.x = 2; // changed between animate() and the first tick
+    s.tick(0);
+    s.tick(500);
+    expect(o.x).toBe(50);
+    tween.cancel();
+    expect(o.x).toBe(2);
+    s.tick(600);
+    expect(o.x).toBe(2);
+  });
+
+  it('a tween cancelled before its first tick never writes and restores nothing', () => {
+    const s = new Scheduler();
+    const o = { x: 7 };
+    const tween = s.animate(o, { x: [0, 100] }, 1000);
+    tween.cancel();
+    o.x = 8;
+    tween.cancel();
+    s.tick(0);
+    s.tick(500);
+    expect(o.x).toBe(8);
+    expect(tween.playState).toBe('idle');
+  });
+
+  it('starting forwards at local 0 is active; starting backwards at the end is too', () => {
+    const s = new Scheduler();
+    const forwards = { x: 0 };
+    const backwards = { x: 0 };
+    let starts = 0;
+    s.animate(forwards, { x: [0, 100] }, { duration: 1000, onStart: () => starts++ });
+    const back = s.animate(backwards, { x: [0, 100] }, { duration: 1000, playbackRate: -1 });
+    s.tick(0);
+    expect(forwards.x).toBe(0);
+    expect(backwards.x).toBe(100);
+    expect(back.currentTime).toBe(1000);
+    s.tick(250);
+    expect(forwards.x).toBe(25);
+    expect(backwards.x).toBe(75);
+    expect(starts).toBe(1);
+  });
+
+  it('a throwing effect on its first sample is reported and stopped', () => {
+    const errors: unknown[] = [];
+    const s = new Scheduler({ onError: (error) => errors.push(error) });
+    let calls = 0;
+    const tween = s.play({
+      timing: normalizeTiming({ duration: 1000 }),
+      apply: () => {
+        calls++;
+        throw new Error('boom');
+      },
+      clear: () => {},
+    });
+    s.tick(0);
+    s.tick(100);
+    expect(calls).toBe(1);
+    expect(errors).toHaveLength(1);
+    expect(tween.playState).toBe('idle');
+  });
+});
+
 describe('animate: the timing cache', () => {
   it('identical timing members share one normalized timing; any different member does not', () => {
     const s = new Scheduler();
