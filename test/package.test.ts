@@ -2,12 +2,20 @@
  * The built package as a user installs it: `npm pack` of the repository (the `files` field
  * applies), unpacked into a fresh `node_modules/casteljau`, then every subpath of the exports map
  * imported from a separate Node process in ESM and required in CJS, typechecked as `.mts` and
- * `.cts` under `node16` resolution, and the bin run. Needs `dist/` (`npm ci` builds it through
- * `prepare`; locally the test builds it once when it is missing; after editing the sources run
- * `npm run build`, or the export lists below will not match).
+ * `.cts` under `node16` resolution, and the bin run. Needs `dist/`: `npm ci` builds it through
+ * `prepare`; locally the test builds it when it is missing or older than the sources.
  */
 import { execFileSync } from 'node:child_process';
-import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import {
+  existsSync,
+  mkdirSync,
+  mkdtempSync,
+  readdirSync,
+  readFileSync,
+  rmSync,
+  statSync,
+  writeFileSync,
+} from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -69,8 +77,21 @@ const checks = {
 console.log(JSON.stringify({ names, checks }));
 `;
 
+/** The newest modification time of the library's sources, in ms. */
+function newestSource(): number {
+  let newest = 0;
+  for (const dir of ['src', 'presets']) {
+    for (const file of readdirSync(join(root, dir), { recursive: true, encoding: 'utf8' })) {
+      newest = Math.max(newest, statSync(join(root, dir, file)).mtimeMs);
+    }
+  }
+  return newest;
+}
+
 beforeAll(async () => {
-  if (!existsSync(join(root, 'dist/index.js'))) {
+  // CI builds in `npm ci` (prepare); a missing or stale local dist/ is rebuilt once.
+  const built = join(root, 'dist/index.js');
+  if (!existsSync(built) || statSync(built).mtimeMs < newestSource()) {
     execFileSync(node, [join(root, 'node_modules/tsup/dist/cli-default.js')], { cwd: root });
   }
   for (const [, spec, source] of entries) {
@@ -89,7 +110,7 @@ beforeAll(async () => {
   const tarball = join(consumer, packed[0]?.filename ?? 'missing.tgz');
   execFileSync('tar', ['xzf', tarball, '-C', installed, '--strip-components', '1']);
   writeFileSync(join(consumer, 'package.json'), '{ "private": true }\n');
-}, 180_000);
+}, 300_000);
 
 afterAll(() => {
   if (consumer !== '') rmSync(consumer, { recursive: true, force: true });
