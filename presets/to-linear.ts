@@ -1,6 +1,6 @@
 /**
  * Export of any continuous easing to the CSS `linear()` with the fewest points within a stated
- * accuracy, by breadth-first search over a certified discretization of the tube |p − f| ≤ accuracy.
+ * accuracy: breadth-first search over a certified discretization of the tube |p − f| ≤ accuracy.
  *
  * 1. Grid. Nodes xⱼ start at every 1/1000; a cell [xⱼ, xⱼ₊₁] of width h is halved (up to 24
  *    times, down to 1/(1000·2²⁴)) while its *cell bound*
@@ -17,29 +17,31 @@
  *    nodes that meets every window is within accuracy − σ of f everywhere on [0, 1]: on cell j
  *    it is a line L, f − L = (f − chordⱼ) + (chordⱼ − L), |f − chordⱼ| ≤ rⱼ, and the linear
  *    chordⱼ − L is largest at the cell's ends, where it is ≤ tⱼ, tⱼ₊₁ ≤ accuracy − σ − rⱼ.
- * 3. Fewest points. The outputs are taken on the print lattice 10⁻ᵈℤ, d = ⌈log₁₀(10/accuracy)⌉
- *    (each window holds about 15 of them), so the text is the polyline itself: rounding costs
- *    nothing. The ends are the lattice points nearest f(0) and f(1) (exactly 0 and 1 for every
- *    preset). On this discretization a `linear()` is a path in a graph: states (node, lattice
- *    output), an edge from (i, u) to (m, v), i < m, when that segment meets the windows i…m.
- *    Breadth-first search from the start state reaches the end state first along a path with
- *    the fewest edges (BFS finds shortest paths in an unweighted graph): the fewest points
- *    possible on the discretization. A state's edges are one sweep (O'Rourke's stabbing): the
- *    slopes through (xᵢ, u) meeting windows i+1…m form the interval
- *    [maxₗ (f(xₗ) − tₗ − u)/(xₗ − xᵢ), minₗ (f(xₗ) + tₗ − u)/(xₗ − xᵢ)], narrowed by one window
- *    per node until empty; the lattice outputs it covers at xₘ are the edges into node m. Each
- *    state is expanded once. Keeping every reachable state matters: greedy farthest reach from
- *    one vertex is not optimal (a vertex short of the farthest can leave a better way on).
+ * 3. Fewest points. Outputs are taken on a print lattice qℤ, q the largest of 5, 2, 1 × 10⁻ᵈ
+ *    that is ≤ accuracy/10, d = ⌈log₁₀(10/accuracy)⌉ (a window holds 15 to 50 of them), so the
+ *    text is the polyline itself and rounding costs nothing. The ends are the lattice points
+ *    nearest f(0) and f(1) (exactly 0 and 1 for every preset). On this discretization a
+ *    `linear()` is a path in a graph: states (node, lattice output), an edge from (i, u) to
+ *    (m, v), i < m, when that segment meets the windows i…m. Breadth-first search from the start
+ *    state reaches the last node first along a path with the fewest edges (BFS finds shortest
+ *    paths in an unweighted graph): the fewest points possible on the discretization. A state's
+ *    edges are one sweep (O'Rourke's stabbing): the slopes through (xᵢ, u) that meet windows
+ *    i+1…m form the interval [maxₗ (f(xₗ) − tₗ − u)/(xₗ − xᵢ), minₗ (f(xₗ) + tₗ − u)/(xₗ − xᵢ)],
+ *    narrowed by one window per node until empty; the lattice outputs it covers at xₘ are the
+ *    edges into node m. Each state is expanded once: O(states × reach). Keeping every reachable
+ *    state matters: greedy farthest reach from one vertex is not optimal (a vertex short of the
+ *    farthest can leave a better way on; the tests show cases).
  * 4. Fewest characters. Each layer of the search is expanded cheapest first (the length of the
- *    node's percentage plus the output's decimals), so among the shortest paths the search
- *    prefers short text (a tie-break, not an optimum). Outputs print with at most d decimals,
- *    trailing zeros dropped; a percentage only where the spec's fill-in (evenly spaced runs
- *    between known inputs, 0 and 100 % at the ends) would not give the same input.
- * 5. Certificate. Every segment of the text is re-checked at every node it spans, within
- *    tₗ + σ/2, and with (|yₐ| + |y_b| + |slope|)·2⁻⁴⁹ ≤ σ, so that the rounding of the sweep, of
- *    Chromium's parsing (outputs are exact lattice decimals, inputs exact decimal percentages,
- *    each read to the nearest double) and of its interpolation stays below σ/2. With step 2
- *    the parsed curve is then within accuracy of f everywhere on [0, 1].
+ *    node's percentage plus the output's text), so among the shortest paths the search prefers
+ *    short text (a tie-break, not an optimum). Outputs print with at most d decimals, trailing
+ *    zeros dropped; a percentage only where the spec's fill-in (evenly spaced runs between known
+ *    inputs, 0 and 100 % at the ends) would not give the same input.
+ * 5. Floating point. Outputs are exact lattice decimals and inputs exact decimal percentages,
+ *    which Chromium (and `parseEasing`) read to the nearest double; the sweep's arithmetic, that
+ *    reading and Chromium's interpolation yₐ + ((x − xₐ)/(x_b − xₐ))·(y_b − yₐ) each err by a few
+ *    units in the last place of the outputs and of slope × input, in all less than
+ *    (|yₐ| + |y_b| + |slope|)·2⁻⁴⁹, which is checked to be ≤ σ on every segment. So the text as
+ *    parsed is within tₗ + rₗ + σ ≤ accuracy of f everywhere on [0, 1].
  */
 import type { EasingFunction } from '../src/easing/index';
 import { easingDerivative } from '../src/easing/index';
@@ -211,6 +213,7 @@ export function shortestPolyline(
   }
   return path;
 }
+
 /**
  * The CSS `linear()` text with the fewest points (on the discretization described above) whose
  * piecewise-linear curve, as Chromium parses and evaluates it, stays within `accuracy` of
@@ -220,7 +223,7 @@ export function shortestPolyline(
  *
  * Uses the easing's exact registered derivative (every casteljau easing and preset has one), or a
  * central difference. Cost: about 1000–5000 easing evaluations plus the search, which expands
- * about 15 states per node.
+ * 15 to 50 states per node, each sweeping the nodes its segments can reach.
  * @example toLinear(bounceOut) // 'linear(0, 0.0119, …, 1)'
  * @throws {TypeError} if `easing` is not a function. {RangeError} if `accuracy` is not a finite
  * number > 0 or `maxPoints` is not an integer ≥ 2.
@@ -257,7 +260,7 @@ export function toLinear(
   if (path === undefined || path.length > maxPoints) return undefined;
   const nodes = path.map((p) => p[0]);
   const values = path.map((p) => p[1] / scale);
-  // Step 5: slopes small enough for the rounding to stay below σ/2.
+  // Step 5: slopes small enough for the floating-point error to stay below σ.
   for (let i = 1; i < nodes.length; i++) {
     const ya = values[i - 1] as number;
     const yb = values[i] as number;
