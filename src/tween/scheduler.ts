@@ -205,10 +205,10 @@ export class Tween {
   // Where the scheduler keeps it.
   /** @internal */ _where = NOWHERE;
   /** @internal */ _index = -1;
-  /** @internal */ _wake = 0;
 
   // Sampling state.
-  /** @internal */ _iteration = Number.NaN;
+  /** @internal The last sampled iteration while active; -1 for none (iterations are ≥ 0). */
+  _iteration = -1;
   /** @internal */ _started = false;
   /** @internal */ _inEffect = false;
   /** @internal */ _events = 0;
@@ -384,7 +384,7 @@ export class Tween {
     if (!Number.isNaN(seek)) {
       this._hold = seek;
       this._started = false;
-      this._iteration = Number.NaN;
+      this._iteration = -1;
     }
     const running = Number.isNaN(this._hold) && !Number.isNaN(this._start);
     if (running && !this._pendingPlay) return;
@@ -460,7 +460,7 @@ export class Tween {
     this._hold = Number.NaN;
     this._pendingPlay = false;
     this._started = false;
-    this._iteration = Number.NaN;
+    this._iteration = -1;
     this._events = 0;
     const x = this._x;
     if (x?.reject !== undefined) {
@@ -486,7 +486,7 @@ export class Tween {
     this._hold = Number.NaN;
     this._pendingPlay = false;
     this._start = this.scheduler.time;
-    this._iteration = Number.NaN;
+    this._iteration = -1;
     this._previous = Number.NaN;
     this._dropSettled();
     this.scheduler._resample(this);
@@ -610,6 +610,7 @@ export class Scheduler {
   private readonly _targets: (Record<string, unknown> | null)[] = [];
   private readonly _keys: string[] = [];
   private readonly _heap: Tween[] = [];
+  private readonly _wakes: number[] = [];
   private readonly _pending: Tween[] = [];
   private readonly _queue: (Tween | null)[] = [];
   private _queued = 0;
@@ -882,7 +883,7 @@ export class Scheduler {
     this._ticking = true;
     try {
       const heap = this._heap;
-      while (heap.length > 0 && (heap[0] as Tween)._wake <= time) {
+      while (heap.length > 0 && (this._wakes[0] as number) <= time) {
         this._add(this._heapPop());
       }
       const pending = this._pending;
@@ -1134,8 +1135,7 @@ export class Scheduler {
       const wake = tween._start + wakeLocal / rate;
       if (wake > time) {
         this._remove(tween);
-        tween._wake = wake;
-        this._heapPush(tween);
+        this._heapPush(tween, wake);
         leaves = true;
       }
     }
@@ -1311,17 +1311,17 @@ export class Scheduler {
     tween._index = -1;
   }
 
-  // A binary min-heap on `_wake`, each tween knowing its index (so removal is O(log n)).
-  private _heapPush(tween: Tween): void {
-    const heap = this._heap;
+  // A binary min-heap of sleepers on their wake times, which sit in `_wakes` (a double array:
+  // no boxed number per tween); each tween knows its index, so removal is O(log n).
+  private _heapPush(tween: Tween, wake: number): void {
     tween._where = SLEEPING;
-    heap.push(tween);
-    this._siftUp(heap.length - 1, tween);
+    this._heap.push(tween);
+    this._wakes.push(wake);
+    this._siftUp(this._heap.length - 1, tween, wake);
   }
 
   private _heapPop(): Tween {
-    const heap = this._heap;
-    const top = heap[0] as Tween;
+    const top = this._heap[0] as Tween;
     this._heapRemove(0);
     top._where = NOWHERE;
     top._index = -1;
@@ -1331,45 +1331,55 @@ export class Scheduler {
   private _heapRemove(index: number): void {
     const heap = this._heap;
     const last = heap.pop() as Tween;
+    const wake = this._wakes.pop() as number;
     if (index < heap.length) {
       heap[index] = last;
+      this._wakes[index] = wake;
       last._index = index;
-      this._siftDown(index, last);
-      if (last._index === index) this._siftUp(index, last);
+      this._siftDown(index, last, wake);
+      if (last._index === index) this._siftUp(index, last, wake);
     }
   }
 
-  private _siftUp(start: number, tween: Tween): void {
+  private _siftUp(start: number, tween: Tween, wake: number): void {
     const heap = this._heap;
+    const wakes = this._wakes;
     let i = start;
     while (i > 0) {
       const parent = (i - 1) >> 1;
-      const above = heap[parent] as Tween;
-      if (above._wake <= tween._wake) break;
-      heap[i] = above;
-      above._index = i;
+      const above = wakes[parent] as number;
+      if (above <= wake) break;
+      const moved = heap[parent] as Tween;
+      heap[i] = moved;
+      wakes[i] = above;
+      moved._index = i;
       i = parent;
     }
     heap[i] = tween;
+    wakes[i] = wake;
     tween._index = i;
   }
 
-  private _siftDown(start: number, tween: Tween): void {
+  private _siftDown(start: number, tween: Tween, wake: number): void {
     const heap = this._heap;
+    const wakes = this._wakes;
     const n = heap.length;
     let i = start;
     for (;;) {
       let child = 2 * i + 1;
       if (child >= n) break;
       const right = child + 1;
-      if (right < n && (heap[right] as Tween)._wake < (heap[child] as Tween)._wake) child = right;
-      const below = heap[child] as Tween;
-      if (below._wake >= tween._wake) break;
-      heap[i] = below;
-      below._index = i;
+      if (right < n && (wakes[right] as number) < (wakes[child] as number)) child = right;
+      const below = wakes[child] as number;
+      if (below >= wake) break;
+      const moved = heap[child] as Tween;
+      heap[i] = moved;
+      wakes[i] = below;
+      moved._index = i;
       i = child;
     }
     heap[i] = tween;
+    wakes[i] = wake;
     tween._index = i;
   }
 

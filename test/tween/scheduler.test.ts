@@ -72,6 +72,32 @@ describe('values equal computeTiming at every tick', () => {
   });
 });
 
+describe('sleepers (the wake-time heap)', () => {
+  it('many delayed tweens wake in order, and cancelling sleepers in the middle keeps the heap right', () => {
+    const s = new Scheduler();
+    const n = 60;
+    const objects = Array.from({ length: n }, () => ({ x: -1 }));
+    const delays = objects.map((_, i) => ((i * 37) % 61) * 10);
+    const tweens = objects.map((o, i) =>
+      s.animate(o, { x: [0, 100] }, { duration: 100, delay: delays[i] as number }),
+    );
+    s.tick(0);
+    s.tick(5);
+    expect(s.activeCount).toBe(delays.filter((d) => d <= 5).length);
+    for (let i = 3; i < n; i += 7) (tweens[i] as Tween).cancel();
+    for (let t = 10; t <= 800; t += 10) {
+      s.tick(t);
+      for (let i = 0; i < n; i++) {
+        const cancelled = i >= 3 && (i - 3) % 7 === 0;
+        const local = t - (delays[i] as number);
+        const expected = cancelled || local < 0 ? -1 : local < 100 ? local : -1; // fill none: back to -1 after
+        expect((objects[i] as { x: number }).x, `tween ${i} at t=${t}`).toBe(expected);
+      }
+    }
+    expect(s.size).toBe(0);
+  });
+});
+
 describe('tick rules', () => {
   it('all callbacks of a tick see the same time, after every write of the tick', () => {
     const s = new Scheduler();
