@@ -39,7 +39,7 @@ const budgets = [
     "import { cubicOut } from 'casteljau/presets'; export { cubicOut };",
     300,
   ],
-  ['casteljau/presets (all)', "export * from 'casteljau/presets';", 3000, 10355],
+  ['casteljau/presets (all)', "export * from 'casteljau/presets';", 3000, 9919],
   [
     'one preset (elasticOut)',
     "import { elasticOut } from 'casteljau/presets'; export { elasticOut };",
