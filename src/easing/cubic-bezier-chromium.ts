@@ -23,6 +23,17 @@ function toFinite(value: number): number {
   return value;
 }
 
+/**
+ * Chromium's `InitGradients` start gradient, the slope of the extension below 0: p1y/p1x if
+ * p1x > 0, else p2y/p2x if p1y = 0 and p2x > 0 (the far control point only when the near one
+ * coincides with the end point), else 1 if p1y = p2y = 0, else 0. The end gradient is the same
+ * rule on the mirrored curve, gradient(1 − p2x, 1 − p2y, 1 − p1x, 1 − p1y), bit for bit
+ * ((1 − a)/(1 − b) = (a − 1)/(b − 1) exactly).
+ */
+export function gradient(p1x: number, p1y: number, p2x: number, p2y: number): number {
+  return p1x > 0 ? p1y / p1x : !p1y && p2x > 0 ? p2y / p2x : !p1y && !p2y ? 1 : 0;
+}
+
 /** Chromium's solver state for one curve: the fields of `gfx::CubicBezier`. */
 export interface ChromiumBezier {
   /** y = Solve(x): Chromium's easing value, with its end-gradient lines outside [0, 1]. */
@@ -49,17 +60,9 @@ export function chromiumCubicBezier(
   const by = toFinite(3.0 * (p2y - p1y) - cy);
   const ay = toFinite(1.0 - cy - by);
 
-  // InitGradients: the far control point only when the near one coincides with the end point.
-  let startGradient: number;
-  if (p1x > 0) startGradient = p1y / p1x;
-  else if (!p1y && p2x > 0) startGradient = p2y / p2x;
-  else if (!p1y && !p2y) startGradient = 1;
-  else startGradient = 0;
-  let endGradient: number;
-  if (p2x < 1) endGradient = (p2y - 1) / (p2x - 1);
-  else if (p2y === 1 && p1x < 1) endGradient = (p1y - 1) / (p1x - 1);
-  else if (p2y === 1 && p1y === 1) endGradient = 1;
-  else endGradient = 0;
+  // InitGradients.
+  const startGradient = gradient(p1x, p1y, p2x, p2y);
+  const endGradient = gradient(1 - p2x, 1 - p2y, 1 - p1x, 1 - p1y);
 
   const sampleCurveX = (t: number): number => ((ax * t + bx) * t + cx) * t;
   const sampleCurveY = (t: number): number => ((ay * t + by) * t + cy) * t;

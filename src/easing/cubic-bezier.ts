@@ -3,11 +3,10 @@
  * P0 = (0, 0), P1 = (x1, y1), P2 = (x2, y2), P3 = (1, 1), read as y as a function of x.
  */
 import { assertFinite, assertInRange, rangeError, typeError } from '../internal/assert';
-import { chromiumCubicBezier } from './cubic-bezier-chromium';
+import { chromiumCubicBezier, gradient } from './cubic-bezier-chromium';
 import { registerEasing } from './registry';
 import type { CompatOptions, EasingFunction } from './types';
 
-const FN = 'cubicBezier';
 const MAX = Number.MAX_VALUE;
 
 /** Clamps to the finite doubles (Chromium's `ToFinite`); NaN passes through. */
@@ -15,13 +14,231 @@ function finite(v: number): number {
   return Math.min(MAX, Math.max(-MAX, v));
 }
 
-// ------------------------------------------------------------------ double-double helpers
-// Error-free transforms (Dekker/Knuth; JS has no FMA). Used only at construction, for the
-// curves whose x'(t) nearly vanishes at an interior inflection point.
+// ------------------------------------------------------------------ the per-curve table
+//
+// The easing keeps one unboxed double array T per curve, built on the first call inside (0, 1):
+//   T[0..14]: a, b, c, y1, y2 (the curve: x(t) = ((a·t + b)·t + c)·t, y's control values);
+//             ma, mb, mc (the mirrored curve x̃(s) = 1 − x(1 − s)); t0, x0, x0lo, p, q, ai, w
+//             (the flat inflection, see `inflection`; w = −1 when there is none);
+//   then CELLS cells of STRIDE numbers, cell k for x in [k/CELLS, (k + 1)/CELLS):
+//     X, g1, g2, g3, p1, p2, Xlo, t: a node t ≈ t(k/CELLS) with X + Xlo = x(t) (the low part
+//     from the mirrored curve when t > 1/2, so that it is accurate to ~1e-17 · (1 − X)), the
+//     Taylor coefficients p1 = x'(t), p2 = x''(t)/2 (and a = x'''/6), and the cubic Hermite
+//     interpolant of the inverse t(x) on [X, X_next]: t(x) ≈ t + w·(g1 + w·(g2 + w·g3)), w = x − X,
+//     matching t and dt/dx = 1/x' at both nodes (error ~1e-9 on ordinary curves).
+// A cell that cannot give a good guess (its end slope x' is 0, or it meets the flat-inflection
+// window) holds NaN coefficients, which sends its inputs to the safeguarded solve.
+
+/** Number of x-uniform cells. */
+const CELLS = 32;
+/** Numbers per cell. */
+const STRIDE = 8;
+/** Offset of the first cell. */
+const HEAD = 15;
+/**
+ * A Halley step h from t is accepted when its estimated error |C|·|h|³, C = (x''/2x')² − x'''/6x'
+ * (the method's error constant; |C| ≤ (q² + |a·d|)/d² at the guess) is at most
+ * 2^-54·t(1 − t) ≤ 2^-56: a few units of the last place of t, and relatively smaller towards
+ * the ends, where a vanishing x' (x1 = 0 or x2 = 1) makes C large. NaN (a flat cell) fails.
+ */
+const ACCEPT = 2 ** -52;
+/** Within 2^-20 of an end the safeguarded solve (dominant-term start, mirrored near 1) is used. */
+const TINY = 2 ** -20;
+
+/** The placeholder table of a curve not evaluated inside (0, 1) yet: NaN everywhere. */
+const PENDING: number[] = /*#__PURE__*/ Array.from(
+  { length: HEAD + CELLS * STRIDE },
+  () => Number.NaN,
+);
+
+/** Bernstein form y(t) = 3t(1−t)((1−t)·y1 + t·y2) + t³: exact at the ends, never overflows
+ * before the final addition (3t(1−t) ≤ 3/4). */
+function bernstein(y1: number, y2: number, t: number): number {
+  const s = 1 - t;
+  return 3 * t * s * (s * y1 + t * y2) + t * t * t;
+}
+
+/**
+ * A fresh table (NaN cells) with T[0..14] filled in (layout above): the curve, the mirrored
+ * curve and the flat inflection.
+ */
+function head(x1: number, y1: number, x2: number, y2: number): number[] {
+  const T = PENDING.slice();
+  const c = 3 * x1;
+  const b = 3 * x2 - 6 * x1;
+  const a = 1 + 3 * x1 - 3 * x2;
+  T[0] = a;
+  T[1] = b;
+  T[2] = c;
+  T[3] = y1;
+  T[4] = y2;
+  T[5] = 1 + 3 * (1 - x2) - 3 * (1 - x1);
+  T[6] = 3 * (1 - x1) - 6 * (1 - x2);
+  T[7] = 3 * (1 - x2);
+  DD = inflection(T, x1, x2);
+  return T;
+}
+
+/** The exact coefficients of the last curve `head` saw, when it has a flat inflection. */
+let DD: number[][] | undefined;
+
+/** The table T of cubic-bezier(x1, y1, x2, y2) (layout above). */
+function table(x1: number, y1: number, x2: number, y2: number): number[] {
+  const T = head(x1, y1, x2, y2);
+  // Huge y values: every input takes the safeguarded solve, which clamps to the finite range.
+  if (!(Math.abs(y1) <= 2 ** 1000 && Math.abs(y2) <= 2 ** 1000)) return T;
+  const a = T[0] as number;
+  const b = T[1] as number;
+  const c = T[2] as number;
+  const ma = T[5] as number;
+  const mb = T[6] as number;
+  const mc = T[7] as number;
+  const abc = DD;
+  // Node k: t_k ≈ t(k/CELLS) (any t near it will do: the node's data are computed from t_k).
+  // Near a flat inflection (|x − x0| ≤ 2w) the node comes from the exact coefficients.
+  let t = 0;
+  let X = 0;
+  let Xlo = 0;
+  let m = 1 / c;
+  for (let k = 1, o = HEAD; k <= CELLS; k++, o += STRIDE) {
+    // The inverse series t + m·Δ − q·m³·Δ² (Δ = k/CELLS − X, m = 1/x', q = x''/2): within
+    // ~1e-4 of a cell on ordinary curves, and a safeguarded solve where it leaves (t, 1).
+    const v = k / CELLS - X;
+    let tn = k === CELLS ? 1 : t + v * m - (3 * a * t + b) * m * m * m * v * v;
+    if (!(tn > t && tn < 1)) tn = solvePoly(a, b, c, k / CELLS, Number.NaN);
+    const s = 1 - tn;
+    const xs = ((ma * s + mb) * s + mc) * s;
+    let Xn = tn > 0.5 ? 1 - xs : ((a * tn + b) * tn + c) * tn;
+    let Xnlo = tn > 0.5 ? 1 - Xn - xs : 0;
+    let p1 = (3 * a * tn + 2 * b) * tn + c;
+    let p2 = 3 * a * tn + b;
+    if (abc && Math.abs(Xn - (T[9] as number)) <= 2 * (T[14] as number)) {
+      [Xn, Xnlo, p1, p2] = ddNode(abc, tn) as [number, number, number, number];
+    }
+    const mn = 1 / p1;
+    const id = 1 / (Xn - X);
+    const sec = (tn - t) * id;
+    T[o] = X;
+    T[o + 1] = m;
+    T[o + 2] = (3 * sec - 2 * m - mn) * id;
+    T[o + 3] = (m + mn - 2 * sec) * id * id;
+    T[o + 6] = Xlo;
+    T[o + 7] = t;
+    if (k < CELLS) {
+      T[o + STRIDE + 4] = p1;
+      T[o + STRIDE + 5] = p2;
+    }
+    t = tn;
+    X = Xn;
+    Xlo = Xnlo;
+    m = mn;
+  }
+  T[HEAD + 4] = c;
+  T[HEAD + 5] = b;
+  return T;
+}
+
+/**
+ * y for x in (0, 1) when the table's one-step answer was not accepted (t is that step's
+ * result, or −1): the flat-inflection solve, else the safeguarded solve from the nearer end.
+ */
+function slowSolve(T: readonly number[], x: number, t: number): number {
+  const y1 = T[3] as number;
+  const y2 = T[4] as number;
+  if (Math.abs(x - (T[9] as number)) <= (T[14] as number)) {
+    return bernstein(y1, y2, (T[8] as number) + solveInflection(T, x));
+  }
+  return x <= 0.5
+    ? bernstein(y1, y2, solvePoly(T[0] as number, T[1] as number, T[2] as number, x, t))
+    : 1 -
+        bernstein(
+          1 - y2,
+          1 - y1,
+          solvePoly(T[5] as number, T[6] as number, T[7] as number, 1 - x, 1 - t),
+        );
+}
+
+/**
+ * One Halley step on x(t_k + u) = x in cell o's Taylor form, w = x − X:
+ * r = (X + Xlo − x) + u·(p1 + u·(p2 + u·a)), d = r', q = r''/2, step = r·d/(d² − r·q).
+ * Returns the new u when the step is accepted, else REJECT + u clamped (NaN stays NaN).
+ */
+function halley(T: readonly number[], o: number, w: number, u: number): number {
+  const a = T[0] as number;
+  const p1 = T[o + 4] as number;
+  const p2 = T[o + 5] as number;
+  const r = (T[o + 6] as number) - w + u * (p1 + u * (p2 + u * a));
+  const d = p1 + u * (2 * p2 + 3 * a * u);
+  const q = p2 + 3 * a * u;
+  const step = (r * d) / (d * d - r * q);
+  const t = (T[o + 7] as number) + (u - step);
+  return step * step * Math.abs(step) * (q * q + Math.abs(a * d)) <= ACCEPT * d * d * t * (1 - t)
+    ? u - step
+    : REJECT + Math.max(-1, Math.min(1, u - step));
+}
+
+/**
+ * `halley` returns REJECT + (the new u clamped to [−1, 1]) for a step it does not accept
+ * (|u| < 1 for every accepted one, since t_k + u is then in (0, 1)).
+ */
+const REJECT = 4;
+
+/**
+ * The default easing of a curve that is not the identity: inside (0, 1) the cell's node, its
+ * cubic guess and one Halley step (a second one when the first is not accepted); every other
+ * input (the ends and outside, NaN, the last 2^-20 at either end, flat spots) goes to the
+ * safeguarded solve. Nothing is computed before the first call inside (0, 1).
+ */
+function exactEasing(k: readonly number[]): EasingFunction {
+  let T = PENDING;
+  const easing = (x: number): number => {
+    let t = -1;
+    if (x > TINY && x < 1 - TINY) {
+      const o = HEAD + STRIDE * ((x * CELLS) | 0);
+      const w = x - (T[o] as number);
+      let u = halley(
+        T,
+        o,
+        w,
+        w * ((T[o + 1] as number) + w * ((T[o + 2] as number) + w * (T[o + 3] as number))),
+      );
+      if (u > 2) u = halley(T, o, w, u - REJECT);
+      t = (T[o + 7] as number) + u;
+      if (u < 2) return bernstein(T[3] as number, T[4] as number, t);
+      t -= REJECT;
+    }
+    if (!(x > 0 && x < 1)) return extend(k, x);
+    if (T !== PENDING) return finite(slowSolve(T, x, t));
+    // First call inside (0, 1): build the table and answer as every later call will.
+    T = table(k[0] as number, k[1] as number, k[2] as number, k[3] as number);
+    return easing(x);
+  };
+  return easing;
+}
+
+/** The easing at x outside (0, 1) (and at the ends): the end-tangent lines, NaN for NaN. */
+function extend(k: readonly number[], x: number): number {
+  const x1 = k[0] as number;
+  const y1 = k[1] as number;
+  const x2 = k[2] as number;
+  const y2 = k[3] as number;
+  if (x <= 0) {
+    const g = finite(gradient(x1, y1, x2, y2));
+    return x === 0 || g === 0 ? 0 : finite(0 + g * x);
+  }
+  if (x >= 1) {
+    const g = finite(gradient(1 - x2, 1 - y2, 1 - x1, 1 - y1));
+    return x === 1 || g === 0 ? 1 : finite(1 + g * (x - 1));
+  }
+  return x;
+}
+// ------------------------------------------------------------------ the flat inflection
+// Error-free transforms (Dekker/Knuth; JS has no FMA), used only when the table is built, for
+// the curves whose x'(t) nearly vanishes at an interior inflection point.
 const SPLIT = 134217729; // 2^27 + 1
 
 /** hi + lo = a · b exactly (for |a·b| well inside the double range). */
-function twoProd(a: number, b: number): [number, number] {
+function twoProd(a: number, b: number): number[] {
   const p = a * b;
   let c = SPLIT * a;
   const ah = c - (c - a);
@@ -33,7 +250,7 @@ function twoProd(a: number, b: number): [number, number] {
 }
 
 /** Double-double sum. */
-function ddAdd(a: readonly number[], b: readonly number[]): [number, number] {
+function ddAdd(a: readonly number[], b: readonly number[]): number[] {
   const a0 = a[0] as number;
   const b0 = b[0] as number;
   const s = a0 + b0;
@@ -44,23 +261,90 @@ function ddAdd(a: readonly number[], b: readonly number[]): [number, number] {
 }
 
 /** Double-double times double. */
-function ddMulD(a: readonly number[], b: number): [number, number] {
+function ddMulD(a: readonly number[], b: number): number[] {
   const p = twoProd(a[0] as number, b);
-  const e = p[1] + (a[1] as number) * b;
-  const s = p[0] + e;
-  return [s, e - (s - p[0])];
+  return ddAdd(p, [(a[1] as number) * b, 0]);
 }
 
-// ------------------------------------------------------------------ the exact solver
+/** Slope threshold below which the interior inflection gets its own solve. */
+const FLAT_SLOPE = 0.25;
+
+/**
+ * Writes T[8..14] = t0, x0, x0lo, P, Q, a, w for the interior inflection t0 = −b/(3a) of x(t)
+ * when the slope there, P = x'(t0), is below FLAT_SLOPE: x0 + x0lo = x(t0), P and Q = x''(t0)/2
+ * in double-double from the exact coefficients (the power-basis coefficients in double would
+ * already carry ~1e-16 errors, which a slope of 1e-6 turns into 1e-10 in t); the inflection
+ * solve is used for |x − x0| ≤ w = min(x0, 1 − x0)/2. For every other curve (a cheap double
+ * screen first) they stay NaN, an empty window.
+ */
+function inflection(T: number[], x1: number, x2: number): number[][] | undefined {
+  const ax = T[0] as number;
+  const bx = T[1] as number;
+  // Cheap screen in double: the minimum slope c − b²/(3a) at t0 = −b/(3a) (within ~1e-15 of the
+  // exact slope, so the margin only has to cover rounding).
+  const guess = -bx / (3 * ax);
+  if (!(ax > 0 && guess > 0 && guess < 1 && (T[2] as number) + bx * guess < FLAT_SLOPE + 1e-9)) {
+    return undefined;
+  }
+  // Exact power-basis coefficients in double-double: c = 3x1, b = 3x2 − 6x1, a = 1 + 3x1 − 3x2.
+  const c = twoProd(3, x1);
+  const b = ddAdd(twoProd(3, x2), twoProd(-6, x1));
+  const a = ddAdd(ddAdd([1, 0], c), twoProd(-3, x2));
+  const ah = (a[0] as number) + (a[1] as number);
+  const t0 = -((b[0] as number) + (b[1] as number)) / (3 * ah);
+  // P = x'(t0) = (3a·t0 + 2b)·t0 + c and Q = 3a·t0 + b, in double-double.
+  const a3t = ddMulD(ddMulD(a, 3), t0);
+  const q = ddAdd(a3t, b);
+  const p = ddAdd(ddMulD(ddAdd(a3t, ddAdd(b, b)), t0), c);
+  const ph = (p[0] as number) + (p[1] as number);
+  const xx = ddMulD(ddAdd(ddMulD(ddAdd(ddMulD(a, t0), b), t0), c), t0);
+  const x0 = xx[0] as number;
+  if (ah > 0 && t0 > 0 && t0 < 1 && ph < FLAT_SLOPE) {
+    T.splice(
+      8,
+      7,
+      t0,
+      x0,
+      xx[1] as number,
+      ph,
+      (q[0] as number) + (q[1] as number),
+      ah,
+      0.5 * Math.min(x0, 1 - x0),
+    );
+    return [a, b, c];
+  }
+  return undefined;
+}
+
+/**
+ * [x(t) high, x(t) low, x'(t), x''(t)/2] in double-double from the exact coefficients abc =
+ * [a, b, c] (for the nodes near a flat inflection, where the rounding of the double
+ * coefficients would cost ~1e-16/x' in t).
+ */
+function ddNode(abc: readonly number[][], t: number): number[] {
+  const [a, b, c] = abc as [number[], number[], number[]];
+  const a3t = ddMulD(ddMulD(a, 3), t);
+  const q = ddAdd(a3t, b);
+  const p = ddAdd(ddMulD(ddAdd(a3t, ddAdd(b, b)), t), c);
+  const xx = ddMulD(ddAdd(ddMulD(ddAdd(ddMulD(a, t), b), t), c), t);
+  return [
+    xx[0] as number,
+    xx[1] as number,
+    (p[0] as number) + (p[1] as number),
+    (q[0] as number) + (q[1] as number),
+  ];
+}
+
+// ------------------------------------------------------------------ the safeguarded solves
 
 /** Largest number of safeguarded steps (Halley needs 1–5; geometric bisection ≤ ~70). */
 const MAX_STEPS = 100;
 
 /**
- * A start for x(t) = c·t + b·t² + a·t³ = x when no table guess is usable: the smallest root
- * of the one-term balances c·t = x, b·t² = x, a·t³ = x (each term is the dominant one somewhere
- * near 0), so that tiny x (down to subnormals) starts on the right scale instead of halving
- * its way down from 1.
+ * A start for x(t) = c·t + b·t² + a·t³ = x when no guess is usable: the smallest root of the
+ * one-term balances c·t = x, b·t² = x, a·t³ = x (each term is the dominant one somewhere near
+ * 0), so that tiny x (down to subnormals) starts on the right scale instead of halving its way
+ * down from 1.
  */
 function smallRootGuess(a: number, b: number, c: number, x: number): number {
   let t = 1;
@@ -75,13 +359,13 @@ function smallRootGuess(a: number, b: number, c: number, x: number): number {
  * The t in [0, 1] with ((a·t + b)·t + c)·t = x, for a non-decreasing cubic: safeguarded
  * Halley iteration (a step that leaves the bracket is replaced by bisection), stopping when the
  * step in t is below one unit in the last place. It never evaluates outside the bracket, so it
- * cannot converge to a root outside [0, 1].
+ * cannot converge to a root outside [0, 1]. Within 2^-20 of 0 (or without a usable guess) it
+ * starts from the one-term balance, since a guess is on the wrong scale there whenever a higher
+ * power of t dominates (x1 ≈ 0).
  */
 function solvePoly(a: number, b: number, c: number, x: number, guess: number): number {
   let lo = 0;
   let hi = 1;
-  // Below 2^-20 the table's guess is on the wrong scale whenever a higher power of t dominates
-  // (x1 ≈ 0), so the one-term balance is used; it is within a factor 3 of the root there.
   let t = guess > 0 && guess < 1 && x > TINY ? guess : smallRootGuess(a, b, c, x);
   for (let i = 0; i < MAX_STEPS; i++) {
     const f = ((a * t + b) * t + c) * t - x;
@@ -103,18 +387,23 @@ function solvePoly(a: number, b: number, c: number, x: number, guess: number): n
 }
 
 /**
- * The same solve around an inflection point t₀ of x(t), in u = t − t₀:
- * x(t₀ + u) − x = (X0 − x) + X0lo + u·(P + u·(Q + a·u)), where X0 + X0lo = x(t₀) and P = x'(t₀)
- * are computed in double-double from the exact coefficients. The residual is then accurate to
- * a few ulps of its own terms, so a vanishing slope at t₀ (cubic-bezier(1, 0, 0, 1)) costs no
+ * The same solve around the inflection t0 of x(t), in u = t − t0 (T[8..13] = t0, x0, x0lo, P,
+ * Q, a): x(t0 + u) − x = (x0 − x) + x0lo + u·(P + u·(Q + a·u)). The residual is accurate to a
+ * few ulps of its own terms, so a vanishing slope at t0 (cubic-bezier(1, 0, 0, 1)) costs no
  * precision.
  */
-function solveInflection(inf: Inflection, x: number): number {
-  const { x0, x0lo, p, q, a } = inf;
-  let lo = -inf.t0;
-  let hi = 1 - inf.t0;
-  const dx = x0 - x + x0lo;
-  let u = Math.cbrt(-dx / a);
+function solveInflection(T: readonly number[], x: number): number {
+  const [t0, x0, x0lo, p, q, a] = T.slice(8, 14) as [
+    number,
+    number,
+    number,
+    number,
+    number,
+    number,
+  ];
+  let lo = -t0;
+  let hi = 1 - t0;
+  let u = Math.cbrt((x - x0 - x0lo) / a);
   if (!(u > lo && u < hi)) u = 0;
   for (let i = 0; i < MAX_STEPS; i++) {
     const f = x0 - x + (x0lo + u * (p + u * (q + a * u)));
@@ -132,350 +421,26 @@ function solveInflection(inf: Inflection, x: number): number {
   return u;
 }
 
-/** Bernstein form y(t) = 3t(1−t)((1−t)·y1 + t·y2) + t³: exact at the ends, never overflows
- * before the final addition (3t(1−t) ≤ 3/4). */
-function bernstein(y1: number, y2: number, t: number): number {
-  const s = 1 - t;
-  return 3 * t * s * (s * y1 + t * y2) + t * t * t;
-}
-
-/** Extension slope below 0 (Chromium's `InitGradients`, the engines' coincidence rule). */
-function startGradient(x1: number, y1: number, x2: number, y2: number): number {
-  if (x1 > 0) return finite(y1 / x1);
-  if (y1 === 0 && x2 > 0) return finite(y2 / x2);
-  if (y1 === 0 && y2 === 0) return 1;
-  return 0;
-}
-
-/** Extension slope above 1 (Chromium's `InitGradients`). */
-function endGradient(x1: number, y1: number, x2: number, y2: number): number {
-  if (x2 < 1) return finite((y2 - 1) / (x2 - 1));
-  if (y2 === 1 && x1 < 1) return finite((y1 - 1) / (x1 - 1));
-  if (y2 === 1 && y1 === 1) return 1;
-  return 0;
-}
-
-/** Inflection data of x(t) when its slope nearly vanishes inside (0, 1), else undefined. */
-interface Inflection {
-  readonly t0: number;
-  readonly x0: number;
-  readonly x0lo: number;
-  readonly p: number;
-  readonly q: number;
-  readonly a: number;
-  /** The inflection solve is used for |x − x0| ≤ window. */
-  readonly window: number;
-}
-
-/** Slope threshold below which the interior inflection gets its own solve. */
-const FLAT_SLOPE = 0.25;
-
-/**
- * The interior inflection t0 = −b/(3a) of x(t) when the slope there, P = x'(t0), is below
- * FLAT_SLOPE: x(t0), P and Q = x''(t0)/2 in double-double from the exact coefficients (the
- * power-basis coefficients in double would already carry ~1e-16 errors, which a slope of 1e-6
- * turns into 1e-10 in t). Undefined for every other curve (a cheap double screen first).
- */
-function inflection(
-  ax: number,
-  bx: number,
-  cx: number,
-  x1: number,
-  x2: number,
-): Inflection | undefined {
-  // Cheap screen in double: the minimum slope c − b²/(3a) at t0 = −b/(3a).
-  if (!(ax > 0)) return undefined;
-  const guess = -bx / (3 * ax);
-  // (The double estimate is within ~1e-15 of the exact slope, so the margin only has to
-  // cover rounding.)
-  if (!(guess > 0 && guess < 1 && cx - (bx * bx) / (3 * ax) < FLAT_SLOPE + 1e-9)) return undefined;
-  // Exact power-basis coefficients in double-double: c = 3x1, b = 3x2 − 6x1, a = 1 + 3x1 − 3x2.
-  const c = twoProd(3, x1);
-  const b = ddAdd(twoProd(3, x2), twoProd(-6, x1));
-  const a = ddAdd(ddAdd([1, 0], c), twoProd(-3, x2));
-  const ah = a[0] + a[1];
-  if (!(ah > 0)) return undefined;
-  const t0 = -(b[0] + b[1]) / (3 * ah);
-  if (!(t0 > 0 && t0 < 1)) return undefined;
-  // P = x'(t0) = (3a·t0 + 2b)·t0 + c and Q = 3a·t0 + b, in double-double.
-  const a3t = ddMulD(ddMulD(a, 3), t0);
-  const q = ddAdd(a3t, b);
-  const p = ddAdd(ddMulD(ddAdd(a3t, ddAdd(b, b)), t0), c);
-  const ph = p[0] + p[1];
-  if (!(ph < FLAT_SLOPE)) return undefined;
-  const xx = ddMulD(ddAdd(ddMulD(ddAdd(ddMulD(a, t0), b), t0), c), t0);
-  return {
-    t0,
-    x0: xx[0],
-    x0lo: xx[1],
-    p: ph,
-    q: q[0] + q[1],
-    a: ah,
-    window: 0.5 * Math.min(xx[0], 1 - xx[0]),
-  };
-}
-
-/** Number of t-uniform segments of the per-curve guess table. */
-const SEGMENTS = 16;
-/** Number of x-uniform cells of the index that maps x to its first candidate segment. */
-const CELLS = 32;
-/**
- * The guess is accepted after one Householder step when that step is at most 2^-14·t: the
- * step's error is then about K·(2^-14·t)⁴ ≈ 1.4e-17·K·t⁴ (fourth-order convergence; K is a
- * ratio of x', x'', x''' that stays moderate on every curve whose slope does not nearly vanish,
- * and the curves where it does take the safeguarded solve). Otherwise the safeguarded solve
- * continues from the stepped value.
- */
-const ACCEPT = 2 ** -14;
-/**
- * Within 2^-20 of an end the table and the Householder step are skipped: the one-term-balance
- * start of the safeguarded solve is better there, and the step's products could underflow for
- * subnormal-scale control values.
- */
-const TINY = 2 ** -20;
-
-/**
- * The guess table of t(x): knots at t = j/16 with X_j = x(t_j), and on each segment the cubic
- * Hermite interpolant of the inverse, t ≈ t_j + w·(c1 + w·(c2 + w·c3)) with w = x − X_j,
- * matching t and dt/dx = 1/x'(t) at both knots (error ≈ 1e-5 on ordinary curves). Laid out as
- * [X_j, t_j, c1, c2, c3] per segment, then +∞. A segment whose end slope x' is 0 (x1 = 0 or
- * x2 = 1) gets non-finite coefficients, which send its inputs to the safeguarded solve.
- * `cell[k]` is the last segment starting at or below k/32.
- */
-function guessTable(a: number, b: number, c: number): { seg: number[]; cell: number[] } {
-  const h = 1 / SEGMENTS;
-  const seg: number[] = [];
-  let t = 0;
-  let xPrev = 0;
-  let mPrev = 1 / c;
-  for (let j = 1; j <= SEGMENTS; j++) {
-    const tNext = j * h;
-    const xNext = ((a * tNext + b) * tNext + c) * tNext;
-    const mNext = 1 / ((3 * a * tNext + 2 * b) * tNext + c);
-    const id = 1 / (xNext - xPrev);
-    const secant = h * id;
-    seg.push(
-      xPrev,
-      t,
-      mPrev,
-      (3 * secant - 2 * mPrev - mNext) * id,
-      (mPrev + mNext - 2 * secant) * id * id,
-    );
-    t = tNext;
-    xPrev = xNext;
-    mPrev = mNext;
-  }
-  seg.push(Number.POSITIVE_INFINITY);
-  const cell: number[] = [];
-  let j = 0;
-  for (let k = 0; k < CELLS; k++) {
-    while (j + 1 < SEGMENTS && (seg[5 * (j + 1)] as number) <= k / CELLS) j++;
-    cell.push(j);
-  }
-  return { seg, cell };
-}
-
-/** The table's guess for t(x), x in [0, 1). */
-function tableGuess(seg: readonly number[], cell: readonly number[], x: number): number {
-  // One branch-free step past the cell's first segment, then (rarely) more.
-  let j = cell[(x * CELLS) | 0] as number;
-  j += +(x >= (seg[5 * j + 5] as number));
-  while (x >= (seg[5 * j + 5] as number)) j++;
-  const k = 5 * j;
-  const w = x - (seg[k] as number);
-  return (
-    (seg[k + 1] as number) +
-    w * ((seg[k + 2] as number) + w * ((seg[k + 3] as number) + w * (seg[k + 4] as number)))
-  );
-}
-
-/**
- * y(t) for x(t) = ((a·t + b)·t + c)·t = x and y's control values p1, p2, from a start t0 that
- * one Householder step did not settle: one more step, then the safeguarded solve.
- */
-function refine(
-  a: number,
-  b: number,
-  c: number,
-  p1: number,
-  p2: number,
-  x: number,
-  t0: number,
-): number {
-  const step = householderStep(a, b, c, x, t0);
-  let t = t0 - step;
-  if (!(Math.abs(step) <= ACCEPT * t)) t = solvePoly(a, b, c, x, t);
-  return bernstein(p1, p2, t);
-}
-
-/** Placeholder for a guess table not built yet. */
-const NO_TABLE: number[] = [];
-
-/**
- * The step of Householder's method of order 3 for f(t) = ((a·t + b)·t + c)·t − x (one
- * division, quartic convergence): f·(f'² − f·f''/2) / (f'³ − f·f'·f'' + f²·f'''/6); the new
- * iterate is t minus this step.
- */
-function householderStep(a: number, b: number, c: number, x: number, t: number): number {
-  const f = ((a * t + b) * t + c) * t - x;
-  const d = (3 * a * t + 2 * b) * t + c;
-  const q = 3 * a * t + b;
-  return (f * (d * d - f * q)) / (d * (d * d - 2 * f * q) + a * f * f);
-}
-
-/**
- * The default easing for a curve that is neither the identity nor x(t) = t: y(x) inside (0, 1)
- * from the guess table, one Householder step and, when that step was not already tiny, the
- * safeguarded solve; the end-tangent lines outside.
- */
-function exactEasing(
-  x1: number,
-  y1: number,
-  x2: number,
-  y2: number,
-  g0: number,
-  g1: number,
-): EasingFunction {
-  // Power basis of x(t) and of the mirrored curve x̃(s) = 1 − x(1 − s), whose control x values
-  // are 1 − x2 and 1 − x1: solving x̃(s) = 1 − x for x > 1/2 keeps the root near 0 where the
-  // Horner residual has relative accuracy.
-  const c = 3 * x1;
-  const b = 3 * x2 - 6 * x1;
-  const a = 1 + 3 * x1 - 3 * x2;
-  const inf = inflection(a, b, c, x1, x2);
-  const huge = !(Math.abs(y1) <= 2 ** 1000 && Math.abs(y2) <= 2 ** 1000);
-  // Every number the closures need lives in one unboxed double array: captured doubles would
-  // each be a heap number, and allocating them was most of the construction cost.
-  //   0 a, 1 b, 2 c, 3 y1, 4 y2: the curve; 5 ma, 6 mb, 7 mc, 8 my1, 9 my2: the mirrored curve;
-  //   10 split: mirror above this x. Where x'(1) = 3(1 − x2) ≥ 0.6 the plain residual stays
-  //      well conditioned up to the far end (measured: 4e-15 over 10^6 random pairs), so only
-  //      the last 2^-20 is mirrored and the branch is always predicted;
-  //   11, 12: the inflection window [k11 − k12, k11 + k12], empty when there is none;
-  //   13 g0, 14 g1: the extension slopes.
-  const k = [
-    a,
-    b,
-    c,
-    y1,
-    y2,
-    1 + 3 * (1 - x2) - 3 * (1 - x1),
-    3 * (1 - x1) - 6 * (1 - x2),
-    3 * (1 - x2),
-    1 - y2,
-    1 - y1,
-    x2 <= 0.8 ? 1 - TINY : 0.5,
-    inf === undefined ? 2 : inf.x0,
-    inf === undefined ? -1 : inf.window,
-    g0,
-    g1,
-  ];
-  // The guess table is built on the first call inside the fast-path range, so a curve that is
-  // built and never evaluated (or only at its ends) costs no table.
-  let seg: number[] = NO_TABLE;
-  let cell: number[] = NO_TABLE;
-
-  /** Every input: the ends and outside, NaN, the inflection window, tiny distances to the ends. */
-  const general = (x: number): number => {
-    if (!(x > 0 && x < 1)) {
-      const s0 = k[13] as number;
-      const s1 = k[14] as number;
-      if (x <= 0) return x === 0 || s0 === 0 ? 0 : finite(0 + s0 * x);
-      if (x >= 1) return x === 1 || s1 === 0 ? 1 : finite(1 + s1 * (x - 1));
-      return x; // NaN
-    }
-    const [a, b, c, y1, y2, ma, mb, mc, my1, my2, split] = k as [
-      number,
-      number,
-      number,
-      number,
-      number,
-      number,
-      number,
-      number,
-      number,
-      number,
-      number,
-    ];
-    let y: number;
-    if (inf !== undefined && Math.abs(x - inf.x0) <= inf.window) {
-      y = bernstein(y1, y2, inf.t0 + solveInflection(inf, x));
-    } else if (x < TINY) {
-      y = bernstein(y1, y2, solvePoly(a, b, c, x, Number.NaN));
-    } else if (x > 1 - TINY) {
-      y = 1 - bernstein(my1, my2, solvePoly(ma, mb, mc, 1 - x, Number.NaN));
-    } else {
-      if (seg === NO_TABLE) ({ seg, cell } = guessTable(a, b, c));
-      const guess = tableGuess(seg, cell, x);
-      y =
-        x <= split
-          ? refine(a, b, c, y1, y2, x, guess)
-          : 1 - refine(ma, mb, mc, my1, my2, 1 - x, 1 - guess);
-    }
-    return huge ? finite(y) : y;
-  };
-  if (huge) return general;
-
-  // The hot path: table guess, one Householder step, accepted when the step was tiny. Kept
-  // small so that V8 inlines it into the caller's loop; everything else goes to `general`.
-  return (x: number): number => {
-    if (
-      x > TINY &&
-      x < 1 - TINY &&
-      seg !== NO_TABLE &&
-      !(Math.abs(x - (k[11] as number)) <= (k[12] as number))
-    ) {
-      const g = tableGuess(seg, cell, x);
-      // o = 0: solve x(t) = x; o = 5: the mirrored curve for 1 − x, and y = 1 − ỹ.
-      const low = x <= (k[10] as number);
-      const o = low ? 0 : 5;
-      const xt = low ? x : 1 - x;
-      const a = k[o] as number;
-      const b = k[o + 1] as number;
-      const c = k[o + 2] as number;
-      const t0 = low ? g : 1 - g;
-      const step = householderStep(a, b, c, xt, t0);
-      const t = t0 - step;
-      const y =
-        Math.abs(step) <= ACCEPT * t
-          ? bernstein(k[o + 3] as number, k[o + 4] as number, t)
-          : refine(a, b, c, k[o + 3] as number, k[o + 4] as number, xt, t);
-      return low ? y : 1 - y;
-    }
-    return general(x);
-  };
-}
-
-/**
- * The default-mode easing of cubic-bezier(x1, y1, x2, y2) without validation or registration
- * (internal: for benchmarks that separate the solver's own construction cost from the
- * registry's; not exported from the package).
- */
-export function unregisteredCubicBezier(
-  x1: number,
-  y1: number,
-  x2: number,
-  y2: number,
-): EasingFunction {
-  const g0 = startGradient(x1, y1, x2, y2) + 0;
-  const g1 = endGradient(x1, y1, x2, y2) + 0;
-  return exactEasing(x1, y1, x2, y2, g0, g1);
-}
+// ------------------------------------------------------------------ the factory
 
 /**
  * A CSS `cubic-bezier(x1, y1, x2, y2)` easing: y as a function of x on the cubic Bézier curve
  * P0 = (0, 0), P1 = (x1, y1), P2 = (x2, y2), P3 = (1, 1).
  *
- * Default (exact) solver: x(t) = x is solved for t from a per-curve guess table (cubic Hermite
- * pieces of t(x), built on the first call) and one Householder step of order 3, accepted when
- * the step is ≤ 2^-14·t; otherwise a safeguarded Halley iteration that keeps a bracket and
- * stops on the step in t (never on a residual in x). The solve runs from the nearer end (the
- * mirrored curve above x = 1/2 when x2 > 0.8), starts from the dominant-term balance within 2^-20
- * of an end, and uses a double-double residual around a flat interior inflection. y(t) is
+ * Default (exact) solver. Construction only captures the control values; the first call inside
+ * (0, 1) builds a per-curve table of 32 x-uniform cells, each with a node t ≈ t(k/32), the
+ * Taylor coefficients of x(t) there (x(t_k) to ~1e-17 absolute near both ends, from the
+ * mirrored curve above t = 1/2) and the cubic Hermite interpolant of the inverse t(x). A call
+ * takes its cell's guess and one Halley step on the node's Taylor form, accepted when the step
+ * is ≤ 2^-16·t(1 − t); otherwise (flat ends, a flat interior inflection, the last 2^-20 at either
+ * end) a safeguarded Halley iteration that keeps a bracket, stops on the step in t (never on a
+ * residual in x), runs on the mirrored curve above x = 1/2, starts from the dominant-term
+ * balance near the ends, and uses a double-double residual around a flat inflection. y(t) is
  * evaluated in Bernstein form. Contract, measured against a correctly rounded reference
- * (test/easing/cubic-bezier.test.ts): max |error in y| ≤ 1e-14 for uniform x (measured 2.8e-15
- * over 10^6 pairs), ≤ 1e-12 within 2^-12 of the ends (3.0e-15), ≤ 1e-11 on degenerate curves
- * (4.7e-16). Exactly 0 at x = 0 and 1 at x = 1; non-decreasing wherever the curve is (to
- * within an ulp at ulp spacing); NaN in gives NaN out; always finite for finite x.
+ * (test/easing/cubic-bezier.test.ts): max |error in y| ≤ 1e-14 for uniform x (measured 1.3e-15
+ * over 10^6 pairs), ≤ 1e-12 within 2^-12 of the ends, ≤ 1e-11 on degenerate curves. Exactly 0
+ * at x = 0 and 1 at x = 1; non-decreasing wherever the curve is (to within an ulp at ulp
+ * spacing); NaN in gives NaN out; always finite for finite x.
  *
  * Outside [0, 1] the easing continues along the end tangents with the engines' rule (Chromium
  * `InitGradients`): below 0 the slope is y1/x1 if x1 > 0, else y2/x2 if y1 = 0 and x2 > 0,
@@ -499,6 +464,7 @@ export function cubicBezier(
   y2: number,
   options?: CompatOptions,
 ): EasingFunction {
+  const FN = 'cubicBezier';
   assertInRange(FN, 'x1', x1, 0, 1);
   assertFinite(FN, 'y1', y1);
   assertInRange(FN, 'x2', x2, 0, 1);
@@ -510,33 +476,31 @@ export function cubicBezier(
   if (compat !== undefined && compat !== 'chromium') {
     rangeError(FN, 'options.compat', '"chromium" or undefined', compat);
   }
-  const description = { type: 'cubic-bezier', x1, y1, x2, y2 } as const;
-  if (compat === 'chromium') {
+  // The registry keeps the control values themselves; describeEasing makes the description.
+  const k = [x1, y1, x2, y2];
+  if (compat) {
     const chromium = chromiumCubicBezier(x1, y1, x2, y2);
-    return registerEasing(chromium.solve, description, chromium.slope);
+    return registerEasing(chromium.solve, k, chromium.slope);
   }
-
-  const g0 = startGradient(x1, y1, x2, y2) + 0; // + 0: a zero slope is +0, never −0
-  const g1 = endGradient(x1, y1, x2, y2) + 0;
-  let easing: EasingFunction;
-  if (x1 === y1 && x2 === y2) {
-    // The identity: y(t) = x(t) for every t, and both extension slopes are 1.
-    easing = (x: number): number => x + 0; // + 0 turns −0 into 0, like every other curve
-  } else if (3 * x1 === 1 && 3 * x2 === 2) {
-    // x(t) = t to within one rounding of the control values (3·x1 and 3·x2 round to 1 and 2).
-    easing = (x: number): number => {
-      if (x > 0 && x < 1) return bernstein(y1, y2, x);
-      if (x <= 0) return x === 0 || g0 === 0 ? 0 : finite(0 + g0 * x);
-      if (x >= 1) return x === 1 || g1 === 0 ? 1 : finite(1 + g1 * (x - 1));
-      return x;
-    };
-  } else {
-    easing = exactEasing(x1, y1, x2, y2, g0, g1);
-  }
-  // The exact slope is not registered here (a WeakMap entry costs more than building the
-  // whole solver): easingDerivative builds it from the description on first use.
-  return registerEasing(easing, description);
+  // The identity (y(t) = x(t)) returns x exactly; + 0 turns −0 into 0, like every other curve.
+  return registerEasing(x1 === y1 && x2 === y2 ? (x: number) => x + 0 : exactEasing(k), k);
 }
+
+/**
+ * The default-mode easing of cubic-bezier(x1, y1, x2, y2) without validation or registration
+ * (internal: for benchmarks that separate the solver's own construction cost from the
+ * registry's; not exported from the package).
+ */
+export function unregisteredCubicBezier(
+  x1: number,
+  y1: number,
+  x2: number,
+  y2: number,
+): EasingFunction {
+  return exactEasing([x1, y1, x2, y2]);
+}
+
+// ------------------------------------------------------------------ the derivative
 
 /**
  * dy/dx = y'(t)/x'(t) at t, for x(t) with power-basis coefficients (ax, bx, ·) and y(t) with
@@ -566,39 +530,40 @@ function slope(ax: number, bx: number, y1: number, y2: number, t: number, dx1: n
  * curve for x > 1/2 and uses the inflection frame where the easing does, so the slope is
  * evaluated where x'(t) has relative accuracy. Where x'(t) = 0 the limit is taken by l'Hôpital;
  * an infinite limit (a vertical tangent) returns ±Number.MAX_VALUE. The solver state is built
- * on the first call, so an unused derivative costs nothing.
+ * on the first call inside [0, 1], so an unused derivative costs nothing.
  */
 export function cubicBezierSlope(x1: number, y1: number, x2: number, y2: number): EasingFunction {
-  const g0 = startGradient(x1, y1, x2, y2) + 0;
-  const g1 = endGradient(x1, y1, x2, y2) + 0;
-  let inside: ((x: number) => number) | undefined;
-  const build = (): ((x: number) => number) => {
-    const c = 3 * x1;
-    const b = 3 * x2 - 6 * x1;
-    const a = 1 + 3 * x1 - 3 * x2;
-    const mc = 3 * (1 - x2);
-    const mb = 3 * (1 - x1) - 6 * (1 - x2);
-    const ma = 1 + 3 * (1 - x2) - 3 * (1 - x1);
-    const inf = inflection(a, b, c, x1, x2);
-    return (x: number): number => {
-      if (inf !== undefined && Math.abs(x - inf.x0) <= inf.window) {
-        const u = solveInflection(inf, x);
-        const dx1 = inf.p + u * (2 * inf.q + 3 * inf.a * u);
-        return slope(a, b, y1, y2, inf.t0 + u, dx1);
-      }
-      if (x <= 0.5) {
-        const t = x === 0 ? 0 : solvePoly(a, b, c, x, x);
-        return slope(a, b, y1, y2, t, (3 * a * t + 2 * b) * t + c);
-      }
-      const s = x === 1 ? 0 : solvePoly(ma, mb, mc, 1 - x, 1 - x);
-      return slope(ma, mb, 1 - y2, 1 - y1, s, (3 * ma * s + 2 * mb) * s + mc);
-    };
-  };
+  let T: number[] | undefined;
   return (x: number): number => {
-    if (Number.isNaN(x)) return x;
-    if (x < 0) return g0;
-    if (x > 1) return g1;
-    if (inside === undefined) inside = build();
-    return inside(x);
+    if (!(x >= 0 && x <= 1)) {
+      return x < 0
+        ? finite(gradient(x1, y1, x2, y2)) + 0
+        : x > 1
+          ? finite(gradient(1 - x2, 1 - y2, 1 - x1, 1 - y1)) + 0
+          : x;
+    }
+    T ??= head(x1, y1, x2, y2);
+    const a = T[0] as number;
+    const b = T[1] as number;
+    const c = T[2] as number;
+    const ma = T[5] as number;
+    const mb = T[6] as number;
+    if (Math.abs(x - (T[9] as number)) <= (T[14] as number)) {
+      const u = solveInflection(T, x);
+      return slope(
+        a,
+        b,
+        y1,
+        y2,
+        (T[8] as number) + u,
+        (T[11] as number) + u * (2 * (T[12] as number) + 3 * (T[13] as number) * u),
+      );
+    }
+    if (x <= 0.5) {
+      const t = x === 0 ? 0 : solvePoly(a, b, c, x, x);
+      return slope(a, b, y1, y2, t, (3 * a * t + 2 * b) * t + c);
+    }
+    const s = x === 1 ? 0 : solvePoly(ma, mb, T[7] as number, 1 - x, 1 - x);
+    return slope(ma, mb, 1 - y2, 1 - y1, s, (3 * ma * s + 2 * mb) * s + (T[7] as number));
   };
 }

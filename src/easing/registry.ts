@@ -25,12 +25,17 @@ export type EasingDescription =
   | { readonly type: 'steps'; readonly count: number; readonly position: StepPosition }
   | { readonly type: 'linear-function'; readonly points: readonly LinearPoint[] };
 
-/** Where an easing built here keeps what it is: set once by its own factory, on its own closure. */
+/**
+ * Where an easing built here keeps what it is, set once by its own factory on its own closure:
+ * its description, or for a cubic-bezier just its control values [x1, y1, x2, y2] (the array
+ * the easing itself captures: no object is made until `describeEasing` asks), and its exact
+ * derivative when the factory knows one.
+ */
 const DESCRIPTION = Symbol('casteljau.description');
 const DERIVATIVE = Symbol('casteljau.derivative');
 
 interface Registered {
-  [DESCRIPTION]?: EasingDescription;
+  [DESCRIPTION]?: EasingDescription | readonly number[];
   [DERIVATIVE]?: EasingFunction;
 }
 
@@ -40,14 +45,15 @@ interface Registered {
 const foreignDerivatives = new WeakMap<Function, EasingFunction>();
 
 /**
- * Records the description and, when known, the exact derivative of an easing this module just
- * built; returns it. Only for the factories' own closures: the entry is a symbol-keyed property
- * of the closure (one property store; a WeakMap entry costs ~1 µs of GC work per easing, and a
- * tween runtime builds easings often). Never call it on a user's function.
+ * Records the description (or a cubic-bezier's control values) and, when known, the exact
+ * derivative of an easing this module just built; returns it. Only for the factories' own
+ * closures: each is one symbol-keyed property store on the closure (a WeakMap entry costs
+ * ~1 µs of GC work per easing, and a tween runtime builds easings often). Never call it on a
+ * user's function.
  */
 export function registerEasing<F extends EasingFunction>(
   easing: F,
-  description: EasingDescription | undefined,
+  description: EasingDescription | readonly number[] | undefined,
   derivative?: EasingFunction,
 ): F {
   const entry = easing as F & Registered;
@@ -61,9 +67,11 @@ export function registerEasing<F extends EasingFunction>(
  * `piecewiseLinear`, the keywords, `parseEasing`), or `undefined` for any other function.
  */
 export function describeEasing(easing: EasingFunction): EasingDescription | undefined {
-  return (easing as EasingFunction & Registered)[DESCRIPTION];
+  const d = (easing as EasingFunction & Registered)[DESCRIPTION];
+  if (!Array.isArray(d)) return d as EasingDescription | undefined;
+  const [x1, y1, x2, y2] = d as [number, number, number, number];
+  return { type: 'cubic-bezier', x1, y1, x2, y2 };
 }
-
 /**
  * Attaches an exact derivative dy/dx to an easing, so `easingDerivative` (and the tween
  * runtime's velocity-preserving retarget) use it instead of a finite difference. Returns the

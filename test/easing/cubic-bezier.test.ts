@@ -288,6 +288,21 @@ describe('cubicBezier: laws', () => {
     }
   });
 
+  it('does not depend on call history (the first call inside (0, 1) builds the table)', () => {
+    const rnd = prng(8);
+    for (let i = 0; i < 500; i++) {
+      const c: Curve = [rnd(), -2 + 5 * rnd(), rnd(), -2 + 5 * rnd()];
+      const x = i % 10 === 0 ? 2 ** -(20 + 30 * rnd()) : uniform53(rnd);
+      const fresh = cubicBezier(...c)(x);
+      const warm = cubicBezier(...c);
+      for (let k = 1; k < 64; k++) warm(k / 64);
+      expect(
+        Object.is(warm(x), fresh),
+        `${show(c, x)}: ${warm(x)} after warm-up, ${fresh} first`,
+      ).toBe(true);
+    }
+  });
+
   it('the identity curve (x1 = y1, x2 = y2) returns x exactly, outside [0, 1] too', () => {
     fc.assert(
       fc.property(control, control, finiteX, (p, q, x) => {
