@@ -152,7 +152,8 @@ function node(t: number, nd: number[], o: number): void {
     p5 = 2 * (dot(0, 5) + dot(1, 4) + dot(2, 3));
   }
   const w0 = Math.sqrt(p0);
-  const h = 0.5 / w0;
+  const r = 1 / w0;
+  const h = 0.5 * r;
   const w1 = p1 * h;
   const w2 = (p2 - w1 * w1) * h;
   const w3 = (p3 - 2 * w1 * w2) * h;
@@ -165,7 +166,6 @@ function node(t: number, nd: number[], o: number): void {
   nd[o + 4] = w3;
   nd[o + 5] = w4;
   nd[o + 6] = w5;
-  const r = 1 / w0;
   const c2 = 0.5 * w1 * r;
   const c3 = (w2 * r) / 3;
   const c4 = 0.25 * w3 * r;
@@ -271,6 +271,25 @@ function hermiteInverse(
   out[p + 10] = r5;
 }
 
+/**
+ * τ(½) of the interpolant `hermiteInverse` would build, without building it: by symmetry
+ * τ(½) = Σⱼ gⱼ·(Aⱼ + (−1)ʲBⱼ) over the normalized Taylor coefficients at both ends, with
+ * gⱼ = 2⁻⁽ʲ⁺⁶⁾·Σₖ₌₀⁵⁻ʲ C(5 + k, k)·2⁻ᵏ the two-point Taylor basis at ½.
+ */
+function hermiteMid(nd: number[], a: number, b: number, W: number): number {
+  const s1 = W / (nd[b] - nd[a]);
+  const s2 = s1 * W;
+  const s3 = s2 * W;
+  return (
+    0.5 +
+    (193 / 1024) * (nd[a + 7] - nd[b + 7]) * s1 +
+    (65 / 1024) * (nd[a + 8] + nd[b + 8]) * s2 +
+    (37 / 2048) * (nd[a + 9] - nd[b + 9]) * s3 +
+    (1 / 256) * (nd[a + 10] + nd[b + 10]) * s3 * W +
+    (1 / 2048) * (nd[a + 11] - nd[b + 11]) * s3 * W * W
+  );
+}
+
 function horner(c: ArrayLike<number>, k: number, u: number): number {
   let p = c[k + K - 1];
   for (let j = K - 2; j >= 0; j--) p = c[k + j] + u * p;
@@ -359,8 +378,6 @@ function refine(r: Refiner, a: number, b: number, W: number, s0: number, depth: 
   const zeroB = nd[b + 1] * dt <= ZERO_SPEED * W;
   const c = r.top;
   r.top += NODE;
-  const o = row(r, s0, W, ta, dt, 0);
-  const coef = rows.coef;
   let A: number;
   let B: number;
   if (zeroA || zeroB) {
@@ -375,35 +392,36 @@ function refine(r: Refiner, a: number, b: number, W: number, s0: number, depth: 
     }
     node(tc, nd, c);
   } else {
-    hermiteInverse(nd, a, b, W, coef, o);
     // Check where the inverse puts the middle distance (its error peaks there).
-    let tc = ta + dt * horner(coef, o, 0.5);
+    let tc = ta + dt * hermiteMid(nd, a, b, W);
     if (!(tc > ta + 0.125 * dt && tc < tb - 0.125 * dt)) tc = 0.5 * (ta + tb);
     node(tc, nd, c);
     A = hermiteLength(nd, a, c);
     B = hermiteLength(nd, c, b);
+    // The halves' sum is about 4096× more accurate than W: |A + B − W| measures W's error.
     const lengthErr = Math.abs(A + B - W) / (r.relTol * W);
     const invErr = Math.abs(A - B) / (2 * r.invTol);
-    if ((lengthErr <= 1 && invErr <= 1) || depth >= MAX_DEPTH) {
-      r.top = c;
-      if (lengthErr <= 1 && invErr <= 1) {
-        rows.inv[r.n] = 1 / (A + B);
+    if (lengthErr <= LOOSE) {
+      if (invErr <= 1) {
+        r.top = c;
+        hermiteInverse(nd, a, b, W, rows.coef, row(r, s0, A + B, ta, dt, 0));
         r.n++;
         return A + B;
       }
+      if (invErr <= LOOSE) {
+        r.top = c;
+        hermiteInverse(nd, a, c, A, rows.coef, row(r, s0, A, ta, tc - ta, 0));
+        r.n++;
+        hermiteInverse(nd, c, b, B, rows.coef, row(r, s0 + A, B, tc, tb - tc, 0));
+        r.n++;
+        return A + B;
+      }
+    }
+    if (depth >= MAX_DEPTH) {
+      r.top = c;
       const L = gl4(r.f, r.i, ta, tb);
       newtonRow(r, s0, L, ta, dt, 3);
       return L;
-    }
-    if (lengthErr <= LOOSE && invErr <= LOOSE) {
-      r.top = c;
-      const left = row(r, s0, A, ta, tc - ta, 0);
-      hermiteInverse(nd, a, c, A, rows.coef, left);
-      r.n++;
-      const right = row(r, s0 + A, B, tc, tb - tc, 0);
-      hermiteInverse(nd, c, b, B, rows.coef, right);
-      r.n++;
-      return A + B;
     }
   }
   const left = refine(r, a, c, A, s0, depth + 1);
