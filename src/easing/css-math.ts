@@ -36,6 +36,7 @@ const MAX_DEPTH = 100;
 const PX_PER_CM = 96 / 2.54;
 /** Degrees per radian and radians per degree, as the factors Blink's conversions multiply by. */
 const DEG_PER_RAD = 180 / Math.PI;
+const INF = Number.POSITIVE_INFINITY;
 const RAD_PER_DEG = Math.PI / 180;
 
 /**
@@ -66,8 +67,8 @@ const DOCUMENT_UNITS = /^(r?(ex|ch|cap|ic|lh)|[sld]?(vw|vh|vi|vb|vmin|vmax)|cq(w
 const CONSTANTS = /*#__PURE__*/ new Map<string, number>([
   ['e', Math.E],
   ['pi', Math.PI],
-  ['infinity', Number.POSITIVE_INFINITY],
-  ['-infinity', Number.NEGATIVE_INFINITY],
+  ['infinity', INF],
+  ['-infinity', -INF],
   ['nan', Number.NaN],
 ]);
 
@@ -116,95 +117,67 @@ export const isType = (t: Typed, type: CssType): boolean =>
   sameType(t.type, type) || sameType(percentAsLength(t.type), type);
 
 /**
- * The math functions other than calc(): how many arguments, which argument types, the result
- * type, the arithmetic. Every function needs all its arguments of one type; `number` also needs
- * that type to be the number type, `trig` a number (radians) or an angle (degrees), converted to
- * degrees before `value` sees it. The result has the arguments' type unless `result` says
- * otherwise.
+ * A math function other than calc(): the fewest and most arguments, the arithmetic on their
+ * values, what the arguments must be, the result type. The arguments always need one type;
+ * `number` also needs it to be the number type, and `trig` a number (radians) or an angle
+ * (degrees, which is what the arithmetic receives). The result has the arguments' type unless
+ * one is given.
  */
-interface MathFunction {
-  readonly args: readonly [min: number, max: number];
-  readonly input?: 'number' | 'trig';
-  readonly result?: CssType;
-  readonly value: (v: readonly number[]) => number;
-}
+type MathFunction = readonly [
+  min: number,
+  max: number,
+  value: (v: readonly number[]) => number,
+  input?: 'any' | 'number' | 'trig',
+  result?: CssType,
+];
 
-const all = [1, Number.POSITIVE_INFINITY] as const;
-const one = [1, 1] as const;
-const two = [2, 2] as const;
 const a0 = (v: readonly number[]): number => v[0] as number;
 const a1 = (v: readonly number[]): number => v[1] as number;
+const a2 = (v: readonly number[]): number => v[2] as number;
 /** A left fold of a two-argument Math function (Math.hypot(h, x) pairwise, as Blink does). */
 const fold =
   (f: (a: number, b: number) => number, start?: number) =>
   (v: readonly number[]): number =>
     start === undefined ? v.reduce((a, b) => f(a, b)) : v.reduce((a, b) => f(a, b), start);
+/** round()'s strategies, in the order of the codes `round` takes. */
+const STRATEGIES = ['nearest', 'up', 'down', 'to-zero'];
 
 const FUNCTIONS = /*#__PURE__*/ new Map<string, MathFunction>(
   /*#__PURE__*/ Object.entries({
-    min: { args: all, value: fold(Math.min) },
-    max: { args: all, value: fold(Math.max) },
-    hypot: { args: all, value: fold(Math.hypot, 0) },
-    clamp: { args: [3, 3], value: (v) => Math.max(a0(v), Math.min(a1(v), v[2] as number)) },
-    round: { args: [1, 2], value: (v) => round(v[0] as number, a1(v), v[2] as number) },
-    mod: { args: two, value: (v) => mod(a0(v), a1(v)) },
-    rem: {
-      args: two,
-      value: (v) => (Number.isFinite(a0(v)) && a1(v) !== 0 ? a0(v) % a1(v) : Number.NaN),
-    },
-    abs: { args: one, value: (v) => Math.abs(a0(v)) },
-    sign: { args: one, result: NUMBER, value: (v) => Math.sign(a0(v)) },
-    progress: {
-      args: [3, 3],
-      result: NUMBER,
-      value: (v) => Math.max(0, Math.min(1, (a0(v) - a1(v)) / ((v[2] as number) - a1(v)))),
-    },
-    atan2: { args: two, result: ANGLE, value: (v) => Math.atan2(a0(v), a1(v)) * DEG_PER_RAD },
-    sin: { args: one, input: 'trig', result: NUMBER, value: (v) => sinCosDegrees(a0(v))[0] },
-    cos: { args: one, input: 'trig', result: NUMBER, value: (v) => sinCosDegrees(a0(v))[1] },
-    tan: { args: one, input: 'trig', result: NUMBER, value: (v) => tanDegrees(a0(v)) },
-    asin: {
-      args: one,
-      input: 'number',
-      result: ANGLE,
-      value: (v) => Math.asin(a0(v)) * DEG_PER_RAD,
-    },
-    acos: {
-      args: one,
-      input: 'number',
-      result: ANGLE,
-      value: (v) => Math.acos(a0(v)) * DEG_PER_RAD,
-    },
-    atan: {
-      args: one,
-      input: 'number',
-      result: ANGLE,
-      value: (v) => Math.atan(a0(v)) * DEG_PER_RAD,
-    },
-    pow: { args: two, input: 'number', value: (v) => a0(v) ** a1(v) },
-    sqrt: { args: one, input: 'number', value: (v) => Math.sqrt(a0(v)) },
-    exp: { args: one, input: 'number', value: (v) => Math.exp(a0(v)) },
-    log: {
-      args: [1, 2],
-      input: 'number',
-      value: (v) => (v.length === 2 ? Math.log(a0(v)) / Math.log(a1(v)) : Math.log(a0(v))),
-    },
+    min: [1, INF, fold(Math.min)],
+    max: [1, INF, fold(Math.max)],
+    hypot: [1, INF, fold(Math.hypot, 0)],
+    clamp: [3, 3, (v) => Math.max(a0(v), Math.min(a1(v), a2(v)))],
+    // The strategy comes first, as its index in STRATEGIES.
+    round: [1, 2, (v) => round(a0(v), a1(v), a2(v))],
+    mod: [2, 2, (v) => mod(a0(v), a1(v))],
+    rem: [2, 2, (v) => (Number.isFinite(a0(v)) && a1(v) !== 0 ? a0(v) % a1(v) : Number.NaN)],
+    abs: [1, 1, (v) => Math.abs(a0(v))],
+    sign: [1, 1, (v) => Math.sign(a0(v)), 'any', NUMBER],
+    progress: [
+      3,
+      3,
+      (v) => Math.max(0, Math.min(1, (a0(v) - a1(v)) / (a2(v) - a1(v)))),
+      'any',
+      NUMBER,
+    ],
+    atan2: [2, 2, (v) => Math.atan2(a0(v), a1(v)) * DEG_PER_RAD, 'any', ANGLE],
+    sin: [1, 1, (v) => sinCosDegrees(a0(v))[0], 'trig', NUMBER],
+    cos: [1, 1, (v) => sinCosDegrees(a0(v))[1], 'trig', NUMBER],
+    tan: [1, 1, (v) => tanDegrees(a0(v)), 'trig', NUMBER],
+    asin: [1, 1, (v) => Math.asin(a0(v)) * DEG_PER_RAD, 'number', ANGLE],
+    acos: [1, 1, (v) => Math.acos(a0(v)) * DEG_PER_RAD, 'number', ANGLE],
+    atan: [1, 1, (v) => Math.atan(a0(v)) * DEG_PER_RAD, 'number', ANGLE],
+    pow: [2, 2, (v) => a0(v) ** a1(v), 'number'],
+    sqrt: [1, 1, (v) => Math.sqrt(a0(v)), 'number'],
+    exp: [1, 1, (v) => Math.exp(a0(v)), 'number'],
+    log: [1, 2, (v) => Math.log(a0(v)) / (v.length === 2 ? Math.log(a1(v)) : 1), 'number'],
   } satisfies Record<string, MathFunction>),
 );
 
-/** Keywords a function takes in place of an argument: round's strategy, clamp's `none`. */
-const KEYWORDS: Record<string, readonly string[]> = {
-  round: ['nearest', 'up', 'down', 'to-zero'],
-  clamp: ['none'],
-};
-/** The rounding strategies of round(), by the code `round` takes. */
-const STRATEGIES = ['nearest', 'up', 'down', 'to-zero'];
-
-/** Whether `name` (as written) names a math function. */
-export const isMathFunction = (name: string): boolean => {
-  const n = asciiLower(name);
-  return n === 'calc' || n === '-webkit-calc' || FUNCTIONS.has(n);
-};
+/** Whether `name` (lower case) names a math function. */
+const isMathFunction = (name: string): boolean =>
+  name === 'calc' || name === '-webkit-calc' || FUNCTIONS.has(name);
 
 /**
  * CSS `round(strategy, A, B)` (CSS Values 4 §10.7.1), including its infinities and zeros;
@@ -216,8 +189,8 @@ function round(strategy: number, a: number, b: number): number {
   const negative = a < 0 || Object.is(a, -0);
   const zero = negative ? -0 : 0;
   if (!Number.isFinite(b)) {
-    if (strategy === 1 && a > 0) return Number.POSITIVE_INFINITY;
-    if (strategy === 2 && a < 0) return Number.NEGATIVE_INFINITY;
+    if (strategy === 1 && a > 0) return INF;
+    if (strategy === 2 && a < 0) return -INF;
     return zero;
   }
   const step = Math.abs(b);
@@ -280,7 +253,7 @@ function sinCosDegrees(degrees: number): [number, number] {
 function tanDegrees(degrees: number): number {
   const eighths = degrees / 45;
   if (Number.isInteger(eighths)) {
-    return [0, 1, Number.POSITIVE_INFINITY, -1][((eighths % 4) + 4) % 4] as number;
+    return [0, 1, INF, -1][((eighths % 4) + 4) % 4] as number;
   }
   return Math.tan((degrees % 180) * RAD_PER_DEG);
 }
@@ -390,15 +363,16 @@ function sum(c: Cursor): Typed {
 function mathFunction(c: Cursor, rawName: string, at: number): Typed {
   const name = asciiLower(rawName);
   const spec = FUNCTIONS.get(name);
-  const calc = name === 'calc' || name === '-webkit-calc';
-  if (spec === undefined && !calc) c.fail(`unsupported function "${rawName}()"`, at);
+  if (!isMathFunction(name)) c.fail(`unsupported function "${rawName}()"`, at);
   enter(c, at);
   let result: Typed;
   if (spec === undefined) {
     result = sum(c);
     close(c, `${name}()`);
   } else {
-    const keywords = KEYWORDS[name] ?? [];
+    const [min, max, value, input, resultType] = spec;
+    // Keywords in place of an argument: round()'s strategy, clamp()'s open bound.
+    const keywords = name === 'round' ? STRATEGIES : name === 'clamp' ? ['none'] : [];
     const list: (Typed | string)[] = [];
     for (;;) {
       const t = peek(c);
@@ -417,7 +391,6 @@ function mathFunction(c: Cursor, rawName: string, at: number): Typed {
     if (name === 'round' && typeof list[0] === 'string') {
       strategy = STRATEGIES.indexOf(list.shift() as string);
     }
-    const [min, max] = spec.args;
     if (list.length < min || list.length > max)
       c.fail(`wrong number of arguments to ${name}()`, at);
     const middle = list[1];
@@ -426,34 +399,36 @@ function mathFunction(c: Cursor, rawName: string, at: number): Typed {
       if (a !== 'none' || k === 1 || typeof middle !== 'object') {
         return c.fail(`unexpected "${a}" in ${name}()`, at);
       }
-      const value = k === 0 ? Number.NEGATIVE_INFINITY : Number.POSITIVE_INFINITY;
+      const value = k === 0 ? -INF : INF;
       return { value, type: middle.type, font: false };
     });
     if (name === 'round' && args.length === 1) args.push({ value: 1, type: NUMBER, font: false });
     const type = (args[0] as Typed).type;
     const angle = sameType(type, ANGLE);
+    const number = sameType(type, NUMBER);
     if (!args.every((a) => sameType(a.type, type))) {
       c.fail(`the arguments of ${name}() must have one type`, at);
     }
-    if (spec.input && !sameType(type, NUMBER) && !(spec.input === 'trig' && angle)) {
-      const expected = spec.input === 'trig' ? 'a number or an angle' : 'numbers';
-      c.fail(`${name}() takes ${expected}, got ${describeType(type)}`, at);
+    if (input === 'number' && !number)
+      c.fail(`${name}() takes numbers, got ${describeType(type)}`, at);
+    if (input === 'trig' && !number && !angle) {
+      c.fail(`${name}() takes a number or an angle, got ${describeType(type)}`, at);
     }
-    const v = args.map((a) => (spec.input === 'trig' && !angle ? a.value * DEG_PER_RAD : a.value));
+    const v = args.map((a) => (input === 'trig' && !angle ? a.value * DEG_PER_RAD : a.value));
     if (name === 'round') v.unshift(strategy);
-    result = { value: spec.value(v), type: spec.result ?? type, font: args.some((a) => a.font) };
+    result = { value: value(v), type: resultType ?? type, font: args.some((a) => a.font) };
   }
   c.depth--;
   return result;
 }
 
 /**
- * Parses the math function whose function token is at the cursor and applies Blink's final
- * fix-up (NaN → 0, ±Infinity → ±Number.MAX_VALUE).
+ * The value of the math function at the cursor, with Blink's final fix-up (NaN → 0, ±Infinity →
+ * ±Number.MAX_VALUE); undefined, consuming nothing, when the cursor is not at a math function.
  */
-export function mathValue(c: Cursor): Typed {
+export function mathValue(c: Cursor): Typed | undefined {
   const t = peek(c);
-  if (t.type !== 'function') return c.fail('expected a math function', t.start);
+  if (t.type !== 'function' || !isMathFunction(asciiLower(t.value))) return undefined;
   c.i++;
   const r = mathFunction(c, t.value, t.start);
   const v = r.value;

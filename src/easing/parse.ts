@@ -4,17 +4,8 @@
  */
 import { typeError } from '../internal/assert';
 import { compatMode } from './compat';
-import {
-  type Cursor,
-  close,
-  isMathFunction,
-  isType,
-  mathValue,
-  NUMBER,
-  PERCENT,
-  peek,
-} from './css-math';
-import { asciiLower, type Token, tokenize } from './css-tokens';
+import { type Cursor, close, isType, mathValue, NUMBER, PERCENT, peek } from './css-math';
+import { asciiLower, tokenize } from './css-tokens';
 import { cubicBezier } from './cubic-bezier';
 import { isKeyword, keywordEasing } from './keywords';
 import { linearFromPercentStops, type RawStop } from './linear';
@@ -42,8 +33,6 @@ function cursor(text: string): Cursor {
   return c;
 }
 
-const isMath = (t: Token): boolean => t.type === 'function' && isMathFunction(t.value);
-
 /**
  * A `<number>` (a number token or a math function of number type), or with `percent` a
  * `<percentage>` (as its number, 50 for 50%); undefined without consuming anything.
@@ -56,10 +45,9 @@ function tryValue(c: Cursor, where: string, percent = false): number | undefined
     c.i++;
     return t.value;
   }
-  if (!isMath(t)) return undefined;
   const save = c.i;
   const r = mathValue(c);
-  if (!isType(r, percent ? PERCENT : NUMBER)) {
+  if (r === undefined || !isType(r, percent ? PERCENT : NUMBER)) {
     c.i = save;
     return undefined;
   }
@@ -102,14 +90,13 @@ function parseSteps(c: Cursor, options: CompatOptions | undefined): BeforeFlagEa
   if (t.type === 'number' && t.integer && t.value >= 1) {
     c.i++;
     count = Math.min(t.value, INT_MAX);
-  } else if (isMath(t)) {
+  } else {
     const r = mathValue(c);
+    if (r === undefined) return c.fail('steps() needs a positive integer', t.start);
     if (!isType(r, NUMBER)) c.fail('steps() needs a number', t.start);
     count = Math.round(r.value);
     rounded = true;
     resolved = !r.font;
-  } else {
-    return c.fail('steps() needs a positive integer', t.start);
   }
   let position: StepPosition = 'end';
   if (comma(c)) {
