@@ -288,6 +288,19 @@ const consoleIO: CliIO = {
   err: (line) => process.stderr.write(`${line}\n`),
 };
 
+/**
+ * Runs the CLI on the process's own streams: `main` plus the shell's pipe convention, so
+ * `casteljau sample ease --n 1000 | head` stops quietly when the reader closes the pipe (EPIPE)
+ * instead of printing a stack trace.
+ */
+export function run(argv: readonly string[]): number {
+  process.stdout.on('error', (error: NodeJS.ErrnoException) => {
+    if (error.code !== 'EPIPE') throw error;
+    process.exit(process.exitCode ?? 0);
+  });
+  return main(argv);
+}
+
 /** True when this module is the program being run (`tsx src/cli.ts`, `node dist/cli.js`). */
 function invokedDirectly(): boolean {
   const script = process.argv[1];
@@ -300,4 +313,4 @@ function invokedDirectly(): boolean {
   }
 }
 
-if (invokedDirectly()) process.exitCode = main(process.argv.slice(2));
+if (invokedDirectly()) process.exitCode = run(process.argv.slice(2));

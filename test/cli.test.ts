@@ -1,4 +1,4 @@
-import { execFile } from 'node:child_process';
+import { execFile, spawn } from 'node:child_process';
 import { promisify } from 'node:util';
 import { describe, expect, it } from 'vitest';
 import { commands, main } from '../src/cli';
@@ -170,5 +170,17 @@ describe('casteljau CLI', () => {
     expect(bad.stderr).toBe(
       'casteljau css: parseEasing: unknown easing "nope" at position 0 in "nope"\n',
     );
+  });
+
+  it('stops quietly when the reader closes the pipe (`| head`)', async () => {
+    const child = spawn('npx', ['tsx', 'src/cli.ts', 'sample', 'ease', '--n', '100000']);
+    let stderr = '';
+    child.stderr.on('data', (chunk: Buffer) => {
+      stderr += chunk.toString();
+    });
+    child.stdout.once('data', () => child.stdout.destroy());
+    const status = await new Promise<number | null>((resolve) => child.on('close', resolve));
+    expect(stderr).toBe('');
+    expect(status).toBe(0);
   });
 });
