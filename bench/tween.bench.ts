@@ -145,6 +145,11 @@ function animeJs(): Contender {
       for (const a of animations) a.cancel();
       animations = [];
       anime.engine.update();
+      // The engine unlinks cancelled animations on a pass at a later time: without this one,
+      // animations cancelled before any frame stayed reachable (≈ 1 kB each, ≈ 600 MB of heap
+      // by the end of the bench, which slowed every later contender's GC).
+      fakeNow += DT;
+      anime.engine.update();
     },
   };
 }

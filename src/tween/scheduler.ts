@@ -120,6 +120,8 @@ const EV_START = 1;
 const EV_REPEAT = 2;
 const EV_UPDATE = 4;
 const EV_COMPLETE = 8;
+/** The events of a tween's first sample after a play. */
+const FIRST = EV_START | EV_UPDATE;
 
 const FORWARD: ComputeTimingOptions = { playbackRate: 1 };
 const BACKWARD: ComputeTimingOptions = { playbackRate: -1 };
@@ -958,37 +960,16 @@ export class Scheduler {
           const progress = (easings[i] as BeforeFlagEasing)(reversed ? 1 - simple : simple, false);
           const target = targets[i] as Record<string, unknown> | null;
           let events = EV_UPDATE;
-          let inline = target !== null;
           if (iteration !== data[o + F_ITERATION]) {
             data[o + F_ITERATION] = iteration;
-            const tween = active[i] as Tween;
-            tween._iteration = iteration;
-            if (tween._started) events |= EV_REPEAT;
-            else {
-              // The first sample after a play: the effect's own `apply` captures the values
-              // it will restore on `cancel`.
-              tween._started = true;
-              tween._inEffect = true;
-              events |= EV_START;
-              inline = false;
-            }
+            events = this._newIteration(active[i] as Tween, iteration);
           }
-          if (inline) {
-            (target as Record<string, unknown>)[keys[i] as string] =
+          if (target !== null && events !== FIRST) {
+            target[keys[i] as string] =
               (data[o + F_A] as number) * (1 - progress) + (data[o + F_B] as number) * progress;
-          } else {
-            const tween = active[i] as Tween;
-            try {
-              tween._effect.apply(
-                progress,
-                iteration,
-                (data[o + F_RATE] as number) >= 0 !== reversed,
-              );
-            } catch (error) {
-              this._fail(tween, error);
-              i--;
-              continue;
-            }
+          } else if (!this._applyFast(i, progress, iteration, reversed)) {
+            i--;
+            continue;
           }
           events &= flags >> 3;
           if (events !== 0) this._enqueue(active[i] as Tween, events);
@@ -996,6 +977,31 @@ export class Scheduler {
         }
       }
       if (this._sampleSlow(active[i] as Tween, time)) i--;
+    }
+  }
+
+  /**
+   * The fast path met a new iteration: the first sample after a play (FIRST: onStart, and the
+   * effect's own `apply` writes it, capturing the values `cancel` restores) or a repeat.
+   */
+  private _newIteration(tween: Tween, iteration: number): number {
+    tween._iteration = iteration;
+    if (tween._started) return EV_UPDATE | EV_REPEAT;
+    tween._started = true;
+    tween._inEffect = true;
+    return FIRST;
+  }
+
+  /** The fast path's `effect.apply` (any effect but an inline property); false if it threw. */
+  private _applyFast(i: number, progress: number, iteration: number, reversed: boolean): boolean {
+    const tween = this._active[i] as Tween;
+    try {
+      const forwards = (this._data[i * STRIDE + F_RATE] as number) >= 0;
+      tween._effect.apply(progress, iteration, forwards !== reversed);
+      return true;
+    } catch (error) {
+      this._fail(tween, error);
+      return false;
     }
   }
 
