@@ -8,6 +8,8 @@
  *  1. Does building every shape from its "in" curve (out(x) = 1 − f(1 − x) …) cost anything per
  *     call against d3-ease's hand-written forms and tween.js's Easing table?
  *  2. What do spring(), toLinear() and fitCubicBezier() cost (build-time tools, not per frame)?
+ *  3. How many points does toLinear need against uniform sampling at the same accuracy? (Each
+ *     text is first checked, as parseEasing reads it, at 100 001 inputs.)
  * 4096 seeded inputs in [0, 1]; each contender is first checked against ours (|Δ| ≤ 1e-12, or
  * the stated difference for tween.js's unnormalised expo); 3 warm-up rounds, then 7 rounds, the
  * median is reported. The machine is shared: only ratios within one run mean anything.
@@ -21,6 +23,7 @@ import { fitCubicBezier } from '../presets/fit-cubic-bezier';
 import { cubicInOut, cubicOut, expoOut, quadIn, sineInOut } from '../presets/penner';
 import { spring } from '../presets/spring';
 import { toLinear } from '../presets/to-linear';
+import { parseEasing } from '../src/easing/index';
 
 let seed = 20261213;
 const random = (): number => {
@@ -173,11 +176,58 @@ console.log(
 );
 console.log(`spring easing, ns per call                  ${perCall(s.easing).toFixed(2)}`);
 console.log(
-  `toLinear(bounceOut)                         ${perRun(() => toLinear(bounceOut)).toFixed(2)}`,
-);
-console.log(
-  `toLinear(elasticOut, { accuracy: 1e-4 })    ${perRun(() => toLinear(elasticOut, { accuracy: 1e-4 })).toFixed(2)}`,
-);
-console.log(
   `fitCubicBezier(sineInOut)                   ${perRun(() => fitCubicBezier(sineInOut), 3).toFixed(1)}`,
 );
+
+/**
+ * The fewest evenly spaced on-curve samples whose polyline is within `accuracy` (checked at 20 001
+ * inputs): the naive export toLinear is compared with. Doubling, then bisection on the count.
+ */
+function uniformPoints(f: (x: number) => number, accuracy: number): number {
+  const within = (n: number) => {
+    for (let i = 0; i <= 20000; i++) {
+      const x = i / 20000;
+      const k = Math.min(n - 1, Math.floor(x * n));
+      const y = f(k / n) + (f((k + 1) / n) - f(k / n)) * (x * n - k);
+      if (!(Math.abs(y - f(x)) <= accuracy)) return false;
+    }
+    return true;
+  };
+  let good = 1;
+  while (!within(good)) good *= 2;
+  let bad = good / 2;
+  while (good - bad > 1) {
+    const mid = Math.floor((good + bad) / 2);
+    if (within(mid)) good = mid;
+    else bad = mid;
+  }
+  return good + 1;
+}
+
+console.log(
+  '\ntoLinear: points against uniform sampling at the same accuracy, ms per export (median of 7)',
+);
+console.log('easing        accuracy   points   uniform   ratio      ms');
+for (const [name, f, accuracy] of [
+  ['bounceOut', bounceOut, 0.001],
+  ['elasticOut', elasticOut, 0.001],
+  ['backOut', backOut, 0.001],
+  ['expoOut', expoOut, 0.001],
+  ['bounceOut', bounceOut, 0.01],
+  ['elasticOut', elasticOut, 1e-4],
+] as const) {
+  const text = toLinear(f, { accuracy }) ?? '';
+  // Checked first: the text as parsed is within accuracy at 100 001 inputs.
+  const parsed = parseEasing(text);
+  for (let i = 0; i <= 100000; i++) {
+    if (!(Math.abs(parsed(i / 100000) - f(i / 100000)) <= accuracy)) {
+      throw new Error(`toLinear(${name}) misses ${accuracy} at ${i / 100000}`);
+    }
+  }
+  const points = text.split(',').length;
+  const uniform = uniformPoints(f, accuracy);
+  const ms = perRun(() => toLinear(f, { accuracy }));
+  console.log(
+    `${name.padEnd(12)} ${String(accuracy).padStart(9)} ${String(points).padStart(8)} ${String(uniform).padStart(9)} ${(points / uniform).toFixed(3).padStart(7)} ${ms.toFixed(2).padStart(7)}`,
+  );
+}

@@ -94,7 +94,7 @@ const pointCount = (text: string | undefined) => stopsOf(parseEasing(text ?? '')
 describe('toLinear: within accuracy as parsed', () => {
   const counts: [string, number, number][] = [];
   afterAll(() => {
-    // The totals the docs quote: 1463 points against 103758 for uniform sampling.
+    // Over the catalog, a small fraction of uniform sampling's points (docs/presets.md quotes both).
     const ours = counts.reduce((s, [, g]) => s + g, 0);
     const uniform = counts.reduce((s, [, , u]) => s + u, 0);
     expect(counts.length).toBe(presetCatalog.length);
