@@ -533,34 +533,64 @@ function pieceLength(f: Flat, i: number, a: number): number {
 let brk: number[] = [0, 1];
 
 /**
- * Writes the piece boundaries of segment i (loaded in `pow`) into `brk` and returns their count:
- * 0 and 1 when its speed cannot vanish (every hodograph control point Qⱼ strictly on the side of
- * d = ΣQⱼ, so B′·d > 0 throughout), else also every stationary point of the speed
+ * Writes the piece boundaries of segment i into `brk` and returns their count: 0 and 1 when its
+ * speed cannot vanish (see `clearOfZero`), else also every stationary point of the speed
  * (`speedBreaks`), so that cusps and collapsed handles land on interval boundaries.
  */
 function pieces(f: Flat, i: number): number {
-  const m = powDeg;
-  const h = f.hod;
-  const o = f.hoff[i];
-  let dx = 0;
-  let dy = 0;
-  let dz = 0;
-  for (let j = 0; j <= m; j++) {
-    dx += h[o + 3 * j];
-    dy += h[o + 3 * j + 1];
-    dz += h[o + 3 * j + 2];
-  }
-  let clear = true;
-  for (let j = 0; j <= m && clear; j++) {
-    clear = h[o + 3 * j] * dx + h[o + 3 * j + 1] * dy + h[o + 3 * j + 2] * dz > 0;
-  }
-  if (clear) {
+  const m = Math.max(f.deg[i] - 1, 0);
+  if (sub.length < 6 * (m + 1) * (CLEAR_DEPTH + 1)) sub = zeros(6 * (m + 1) * (CLEAR_DEPTH + 1));
+  if (clearOfZero(f.hod, f.hoff[i], m, 0)) {
     brk[0] = 0;
     brk[1] = 1;
     return 2;
   }
   brk = speedBreaks(f, i);
   return brk.length;
+}
+
+/** Halvings `clearOfZero` tries before giving up. */
+const CLEAR_DEPTH = 3;
+/** Scratch halves for `clearOfZero`, two per level. */
+let sub = /*#__PURE__*/ zeros(6 * 8 * (CLEAR_DEPTH + 1));
+
+/**
+ * Whether the hodograph of degree m at c[o …] (Bernstein points Qⱼ) provably stays away from the
+ * origin: every Qⱼ strictly on the side of d = ΣQⱼ (so B′·d > 0 throughout, the convex hull
+ * property), or, failing that, both De Casteljau halves clear, up to CLEAR_DEPTH halvings.
+ */
+function clearOfZero(c: number[], o: number, m: number, depth: number): boolean {
+  let dx = 0;
+  let dy = 0;
+  let dz = 0;
+  for (let j = 0; j <= m; j++) {
+    dx += c[o + 3 * j];
+    dy += c[o + 3 * j + 1];
+    dz += c[o + 3 * j + 2];
+  }
+  let clear = true;
+  for (let j = 0; j <= m && clear; j++) {
+    clear = c[o + 3 * j] * dx + c[o + 3 * j + 1] * dy + c[o + 3 * j + 2] * dz > 0;
+  }
+  if (clear) return true;
+  if (depth >= CLEAR_DEPTH || m === 0) return false;
+  // Halve at ½: the left half's points are the first of each De Casteljau level, the right's the
+  // last; the working copy lives in the right half's slots.
+  const n3 = 3 * (m + 1);
+  const left = 2 * n3 * depth;
+  const right = left + n3;
+  const w = sub;
+  for (let k = 0; k < n3; k++) w[right + k] = c[o + k];
+  for (let j = 0; j <= m; j++) {
+    for (let k = 0; k < 3; k++) w[left + 3 * j + k] = w[right + k];
+    for (let q = 0; q < m - j; q++) {
+      for (let k = 0; k < 3; k++) {
+        const p = right + 3 * q + k;
+        w[p] = 0.5 * (w[p] + w[p + 3]);
+      }
+    }
+  }
+  return clearOfZero(w, left, m, depth + 1) && clearOfZero(w, right, m, depth + 1);
 }
 
 const p3 = /*#__PURE__*/ zeros(3);
