@@ -62,7 +62,6 @@ const UNITS = /*#__PURE__*/ new Map<string, readonly [number, number]>(
     { dppx: 1, x: 1, dpi: 1 / 96, dpcm: 1 / PX_PER_CM },
   ].flatMap((units, base) => Object.entries(units).map(([unit, f]) => [unit, [f, base]] as const)),
 );
-const DOCUMENT_UNITS = /^(r?(ex|ch|cap|ic|lh)|[sld]?(vw|vh|vi|vb|vmin|vmax)|cq(w|h|i|b|min|max))$/;
 /** The math constants (CSS Values 4 §10.7.1), matched ASCII case-insensitively. */
 const CONSTANTS = /*#__PURE__*/ new Map<string, number>([
   ['e', Math.E],
@@ -271,15 +270,8 @@ function leaf(c: Cursor): Typed {
       return { value: t.value, type: t.type === 'number' ? NUMBER : PERCENT, font: false };
     case 'dimension': {
       const unit = UNITS.get(t.unit);
-      if (unit === undefined) {
-        const page = DOCUMENT_UNITS.test(t.unit);
-        c.fail(
-          page
-            ? `the unit "${t.unit}" depends on the page's fonts or viewport`
-            : `unknown unit "${t.unit}"`,
-          t.start,
-        );
-      }
+      // Units that depend on the page (ex, ch, lh, vw, cqw, …) are unsupported like unknown ones.
+      if (unit === undefined) c.fail(`unsupported unit "${t.unit}"`, t.start);
       const font = t.unit === 'em' || t.unit === 'rem';
       return { value: t.value * unit[0], type: baseType(unit[1]), font };
     }

@@ -6,16 +6,14 @@ import { linearPercentPoints } from './linear';
 import { describeEasing } from './registry';
 import type { EasingFunction } from './types';
 
-/** Numbers as Blink's `NumberToStringECMAScript` writes them: JavaScript's `String(x)`. */
-const num = (x: number): string => String(x);
-
 /**
  * The canonical CSS text of an easing built by this module, exactly as Chromium serializes the
  * same easing for `getTiming().easing`:
  * - keywords stay keywords (`ease`), except `step-start` → `steps(1, start)` and
  *   `step-end` → `steps(1)`;
- * - `cubic-bezier(x1, y1, x2, y2)` with every number as JavaScript prints it (shortest
- *   round-trip form, `1e-7`, `1.7976931348623157e+308`);
+ * - `cubic-bezier(x1, y1, x2, y2)` with every number as JavaScript prints it (Blink's
+ *   `NumberToStringECMAScript` is `String(x)`: the shortest round-trip form, `1e-7`,
+ *   `1.7976931348623157e+308`, `0` for −0), which is what a template literal writes;
  * - `steps(n)` for `end`/`jump-end`, `steps(n, position)` otherwise;
  * - `linear(y x%, …)` with every input position filled in, the percentages being Chromium's
  *   stored values (`linear(0, 1)` → `linear(0 0%, 1 100%)`; nine even runs give
@@ -43,16 +41,16 @@ export function serializeEasing(easing: EasingFunction): string {
           ? 'steps(1)'
           : d.name;
     case 'cubic-bezier':
-      return `cubic-bezier(${num(d.x1)}, ${num(d.y1)}, ${num(d.x2)}, ${num(d.y2)})`;
+      return `cubic-bezier(${d.x1}, ${d.y1}, ${d.x2}, ${d.y2})`;
     case 'steps':
       return d.position === 'end' || d.position === 'jump-end'
-        ? `steps(${num(d.count)})`
-        : `steps(${num(d.count)}, ${d.position})`;
+        ? `steps(${d.count})`
+        : `steps(${d.count}, ${d.position})`;
     case 'linear-function': {
       const points =
         linearPercentPoints(easing) ??
         d.points.map((p) => ({ input: p.input * 100, output: p.output }));
-      return `linear(${points.map((p) => `${num(p.output)} ${num(p.input)}%`).join(', ')})`;
+      return `linear(${points.map((p) => `${p.output} ${p.input}%`).join(', ')})`;
     }
   }
 }
