@@ -152,6 +152,35 @@ describe('parseEasing', () => {
     }
   });
 
+  it('tokenizes escapes, newlines, NUL and comments as CSS Syntax does, with original offsets', () => {
+    // A hex escape swallows one whitespace after it, and CRLF counts as one.
+    expect(serializeEasing(parseEasing('Ease\\2D\r\nin-out'))).toBe('ease-in-out');
+    expect(serializeEasing(parseEasing('st\\65 ps(2)'))).toBe('steps(2)');
+    // An escape at the end of input is U+FFFD, so no keyword.
+    expect(() => parseEasing('ease\\')).toThrow(/unknown easing "ease\ufffd" at position 0/);
+    // NUL is U+FFFD and keeps the offsets; CR, LF and FF are whitespace at their own offsets.
+    expect(() => parseEasing('ease\0')).toThrow(/unknown easing "ease\ufffd" at position 0/);
+    expect(() => parseEasing('steps(2)\0')).toThrow(/after the easing at position 8 in/);
+    expect(() => parseEasing('steps(2,\r\n\f\rbad)')).toThrow(
+      /expected a <step-position> at position 12 in/,
+    );
+    // A quote starts no easing token: the parser stops at it.
+    expect(() => parseEasing('steps(2, "end")')).toThrow(/<step-position> at position 9 in/);
+    expect(() => parseEasing('ease "x')).toThrow(/after the easing at position 5 in/);
+  });
+
+  it('calc() + and - need whitespace on both sides; comments are not whitespace', () => {
+    expect(serializeEasing(parseEasing('steps(calc(1 /**/+ 1))'))).toBe('steps(2)');
+    expect(serializeEasing(parseEasing('steps(calc(1/**/ - -1))'))).toBe('steps(2)');
+    expect(() => parseEasing('steps(calc(1 +/**/1))')).toThrow(/on both sides.* at position 13 in/);
+    expect(() => parseEasing('steps(calc(1/**/+ 1))')).toThrow(/on both sides.* at position 16 in/);
+    // A type error in the right operand points at the whitespace after the operator.
+    expect(() => parseEasing('steps(calc(1 + 1px))')).toThrow(
+      /cannot add a number and a length at position 14 in/,
+    );
+    expect(() => parseEasing('steps(calc(1 +/**/ 1px))')).toThrow(/length at position 18 in/);
+  });
+
   it('positions survive CRLF preprocessing', () => {
     expect(() => parseEasing('\r\n\r\nbad')).toThrow(/at position 4 in/);
   });
