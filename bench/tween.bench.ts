@@ -60,22 +60,24 @@ interface Contender {
 // ---- contenders -------------------------------------------------------------------------
 
 function casteljau(): Contender {
-  let s = new tween.Scheduler();
+  // One scheduler for the whole run, as GSAP, anime.js and Motion keep one global timeline.
+  const s = new tween.Scheduler();
+  let tweens: { cancel(): void }[] = [];
   return {
     name: 'casteljau',
     setup(objects) {
-      s = new tween.Scheduler();
       s.tick(T0 - DT);
-      for (let i = 0; i < objects.length; i++) {
-        s.animate(objects[i] as object, { x: [0, 100] }, { duration: DURATION, easing: ease });
-      }
+      tweens = objects.map((o) =>
+        s.animate(o, { x: [0, 100] }, { duration: DURATION, easing: ease }),
+      );
       s.tick(T0);
     },
     frame(t) {
       s.tick(t);
     },
     teardown() {
-      s = new tween.Scheduler();
+      for (const t of tweens) t.cancel();
+      tweens = [];
     },
   };
 }
@@ -246,6 +248,10 @@ function makeObjects(n: number, Target = targetClass()): { x: number }[] {
   return objects;
 }
 
+function warmRounds(n: number): number {
+  return Math.max(5, Math.ceil(1e5 / n));
+}
+
 function measure(c: Contender, n: number): Result {
   T0 = fakeNow + 10 * DURATION; // time only moves forwards, for every contender
   fakeNow = T0;
@@ -290,9 +296,11 @@ function measure(c: Contender, n: number): Result {
   for (const o of objects) error = Math.max(error, Math.abs(o.x - expected));
   c.teardown();
   // Create again, warm: fresh objects of the same class each round (no new hidden class for
-  // the write sites), best of 5 (the first figure above is cold).
+  // the write sites), best of WARM_ROUNDS(n) (the first figure above is cold): at least 10^5
+  // creations in all, so that at N = 10^3 the figure is not the JIT's tier-up (every contender
+  // gets the same number of rounds).
   let warm = Number.POSITIVE_INFINITY;
-  for (let round = 0; round < 5; round++) {
+  for (let round = 0; round < warmRounds(n); round++) {
     T0 = fakeNow + 10 * DURATION;
     fakeNow = T0;
     const fresh = makeObjects(n, Target);
@@ -393,7 +401,7 @@ for (const n of [1_000, 10_000, 100_000]) {
   const gsapWarm = gsapRow?.warm ?? Number.NaN;
   console.log(`\nN = ${n}`);
   console.log(
-    '| contender | ns / tween / frame | × casteljau | bytes / frame | create + first frame, cold (ns / tween) | warm, best of 5 | max |error| | heap kept after teardown (MB) |',
+    '| contender | ns / tween / frame | × casteljau | bytes / frame | create + first frame, cold (ns / tween) | warm, best of ${warmRounds(n)} | max |error| | heap kept after teardown (MB) |',
   );
   console.log('|---|---:|---:|---:|---:|---:|---:|---:|');
   for (const [name, r] of rows) {

@@ -14,11 +14,12 @@
  * ## Per tick (`tick(clockTime)` / `advance(dt)`)
  * 1. The clock time becomes the scheduler time through the lag policy and the time scale (and,
  *    in fixed-step mode, is consumed in whole steps, each of which runs 2–5).
- * 2. Sleepers whose wake time has come (a delay ending, an end delay ending) and pending tweens
- *    (created or played since the last tick: their start time resolves now, Web Animations'
- *    pending play) join the dense active array.
- * 3. One pass over the dense active array writes every value. A tween strictly inside its
- *    active interval takes the fast path: its timing sits in a struct-of-arrays row (`_data`),
+ * 2. Sleepers whose wake time has come (a delay ending, an end delay ending) join the dense
+ *    active array. Pending tweens (created or played since the last tick) are already in it,
+ *    with an empty row: their first sample resolves their start time to this tick's time (Web
+ *    Animations' pending play) and, playing forwards, fills their row.
+ * 3. One pass over the dense active array writes every value. A tween inside its active
+ *    interval takes the fast path: its timing sits in a struct-of-arrays row (`_data`),
  *    the spec's arithmetic is inlined, a one-number keyframe effect is written inline
  *    (`target[key] = lerp(a, b, progress)`), any other effect gets `apply`; no allocation, no
  *    call but the easing (and `apply`). Anything at or past a boundary takes the full
@@ -114,7 +115,6 @@ export interface SchedulerSystem {
 const NOWHERE = 0;
 const ACTIVE = 1;
 const SLEEPING = 2;
-const PENDING = 3;
 
 const EV_START = 1;
 const EV_REPEAT = 2;
@@ -613,7 +613,6 @@ export class Scheduler {
   private readonly _keys: string[] = [];
   private readonly _heap: Tween[] = [];
   private readonly _wakes: number[] = [];
-  private readonly _pending: Tween[] = [];
   private readonly _queue: (Tween | null)[] = [];
   private _queued = 0;
   private _systems: SchedulerSystem[] = [];
@@ -683,12 +682,12 @@ export class Scheduler {
 
   /** How many tweens the next tick samples (active and pending; sleepers cost nothing). */
   get activeCount(): number {
-    return this._active.length + this._pending.length;
+    return this._active.length;
   }
 
   /** How many tweens are active, sleeping or pending (those the scheduler holds a reference to). */
   get size(): number {
-    return this._active.length + this._heap.length + this._pending.length;
+    return this._active.length + this._heap.length;
   }
 
   /**
@@ -888,18 +887,6 @@ export class Scheduler {
       while (heap.length > 0 && (this._wakes[0] as number) <= time) {
         this._add(this._heapPop());
       }
-      const pending = this._pending;
-      if (pending.length > 0) {
-        this._reserve(this._active.length + pending.length);
-        for (let i = 0; i < pending.length; i++) {
-          const tween = pending[i] as Tween;
-          tween._where = NOWHERE;
-          this._resolvePending(tween, time);
-          this._add(tween);
-          this._enter(tween);
-        }
-        pending.length = 0;
-      }
       this._sampleActive();
       const systems = this._systems;
       for (let i = 0; i < systems.length; i++) {
@@ -1011,14 +998,14 @@ export class Scheduler {
    * `onStart` and lets the effect capture its underlying values. Otherwise (or outside the
    * active phase, which the fast path checks itself) the full path samples it.
    */
-  private _enter(tween: Tween): void {
+  private _enter(tween: Tween): boolean {
     if (
       this._compat !== undefined ||
       !(tween._rate > 0) ||
       !Number.isNaN(tween._hold) ||
       Number.isNaN(tween._start)
     ) {
-      return;
+      return false;
     }
     const effect = tween._effect;
     const key = effect instanceof KeyframeEffect ? effect.directKey() : undefined;
@@ -1032,6 +1019,7 @@ export class Scheduler {
         keyframes.directValue(1),
       );
     } else this._setFast(tween, null, '', 0, 0);
+    return true;
   }
 
   /** Copies a tween's timing into its struct-of-arrays row and turns its fast path on. */
@@ -1070,10 +1058,13 @@ export class Scheduler {
 
   /**
    * The full path: resolves the finished state, computes the timing with `computeTiming`,
-   * writes or clears, queues events, and moves the tween. Returns true when it left the active
-   * array (so the caller revisits index `i`, now holding another tween).
+   * writes or clears, queues events, and moves the tween. Returns true when index `i` must be
+   * visited again: the tween left the active array (another tween now holds the index), or its
+   * pending play just resolved and filled its row (the fast path samples it).
    */
   private _sampleSlow(tween: Tween, time: number): boolean {
+    // A pending play resolves on the tween's first sample: its start time is this tick's.
+    if (tween._pendingPlay && this._resolvePending(tween, time)) return true;
     tween._updateFinished(false);
     const local = tween.currentTime;
     if (local === null) {
@@ -1226,9 +1217,11 @@ export class Scheduler {
     this._report(error, tween);
   }
 
-  /** @internal The start time of a pending play resolves at `time` (the ready time). */
-  private _resolvePending(tween: Tween, time: number): void {
-    if (!tween._pendingPlay) return;
+  /**
+   * The start time of a pending play resolves at `time` (the ready time). Returns true when
+   * the tween's row was filled (`_enter`), so the fast path can sample it right away.
+   */
+  private _resolvePending(tween: Tween, time: number): boolean {
     tween._pendingPlay = false;
     if (!Number.isNaN(tween._hold)) {
       tween._start = tween._rate === 0 ? time : time - tween._hold / tween._rate;
@@ -1237,21 +1230,22 @@ export class Scheduler {
       tween._start = time;
     }
     tween._updateFinished(false);
+    return this._enter(tween);
   }
 
-  /** @internal Queues a play for the next tick. */
+  /**
+   * @internal Queues a play for the next tick: the tween waits in the active array with an
+   * empty row, and its first sample resolves the start time (`_sampleSlow`).
+   */
   _enqueuePending(tween: Tween): void {
-    this._remove(tween);
-    tween._where = PENDING;
-    tween._index = this._pending.length;
-    this._pending.push(tween);
-    this._wakeClock();
+    if (tween._where === SLEEPING) this._remove(tween);
+    if (tween._where === NOWHERE) this._add(tween);
+    else this._unfast(tween);
   }
 
   /** @internal The tween must be sampled on the next tick (it changed). */
   _resample(tween: Tween): void {
     this._unfast(tween);
-    if (tween._where === PENDING) return;
     if (tween._where === SLEEPING) this._remove(tween);
     if (tween._where === NOWHERE) {
       if (tween.playState === 'idle') return;
@@ -1288,15 +1282,7 @@ export class Scheduler {
     if (where === NOWHERE) return;
     const index = tween._index;
     if (where === SLEEPING) this._heapRemove(index);
-    else if (where === PENDING) {
-      const list = this._pending;
-      if (list[index] !== tween) return;
-      const last = list.pop() as Tween;
-      if (last !== tween) {
-        list[index] = last;
-        last._index = index;
-      }
-    } else {
+    else {
       const list = this._active;
       if (list[index] !== tween) return;
       const lastIndex = list.length - 1;

@@ -541,6 +541,27 @@ describe('the first sample of a new tween', () => {
     expect(starts).toBe(1);
   });
 
+  it('finish() before the first tick completes once and leaves nothing behind', () => {
+    const s = new Scheduler();
+    const o = { x: 0 };
+    let completes = 0;
+    const tween = s.animate(
+      o,
+      { x: [0, 100] },
+      { duration: 1000, fill: 'forwards', onComplete: () => completes++ },
+    );
+    expect(s.activeCount).toBe(1); // pending: sampled by the next tick
+    tween.finish();
+    expect(o.x).toBe(100);
+    expect(completes).toBe(1);
+    expect(s.size).toBe(0);
+    s.tick(0);
+    s.tick(16);
+    expect(completes).toBe(1);
+    expect(o.x).toBe(100);
+    expect(tween.playState).toBe('finished');
+  });
+
   it('a throwing effect on its first sample is reported and stopped', () => {
     const errors: unknown[] = [];
     const s = new Scheduler({ onError: (error) => errors.push(error) });
