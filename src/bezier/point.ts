@@ -46,14 +46,18 @@ export function bernstein(n: number, i: number, t: number): number {
  * exactly. t ∈ [0, 1]. Throws TypeError/RangeError for a bad curve or t.
  */
 export function bezierPoint<P extends Point>(curve: Curve<P>, t: number): P {
-  if (t > 0 && t < 1) {
+  const s = 1 - t;
+  const st = s * t;
+  // st > 0 exactly when 0 < t < 1 (NaN and ±Infinity fail it); the weights reuse it.
+  if (st > 0 && typeof t === 'number') {
     // Fast path for the common 2D cubic, kept under V8's inlining budget so that the call inlines
     // and its result object can be scalar-replaced. It validates by the result: with 0 < t < 1
     // every Bernstein weight is positive (or underflows to 0, and 0·±Infinity = NaN), so a
     // non-finite or missing coordinate makes the sum non-finite; typeof guards catch strings and
     // null (which arithmetic would coerce) and the z checks catch mixed 2D/3D points. A null point
     // or no curve makes a property read throw. In every such case the full check below names the
-    // culprit.
+    // culprit. Every check but the length and the result's finiteness folds into the map checks
+    // that the loads need anyway; the weights take 8 products (s³, 3st·s, 3st·t, t³).
     try {
       if (curve.length === 4) {
         const p0 = curve[0];
@@ -69,16 +73,15 @@ export function bezierPoint<P extends Point>(curve: Curve<P>, t: number): P {
         const y1 = p1.y;
         const y2 = p2.y;
         const y3 = p3.y;
-        const s = 1 - t;
+        const st3 = 3 * st;
         const a = s * s * s;
-        const b = 3 * s * s * t;
-        const c = 3 * s * t * t;
+        const b = st3 * s;
+        const c = st3 * t;
         const d = t * t * t;
         const x = a * x0 + b * x1 + c * x2 + d * x3;
         const y = a * y0 + b * y1 + c * y2 + d * y3;
         if (
-          x - x === 0 &&
-          y - y === 0 &&
+          x - x + (y - y) === 0 &&
           typeof x0 === 'number' &&
           typeof x1 === 'number' &&
           typeof x2 === 'number' &&

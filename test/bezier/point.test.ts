@@ -22,6 +22,7 @@ describe('lerp / lerpPoint', () => {
           1e-12 * (Math.abs(a) + Math.abs(b) + 1),
         );
       }),
+      { seed: 20261214, numRuns: 100, endOnFailure: true },
     );
     expect(lerp(0.1, 0.7, 1)).toBe(0.7);
   });
@@ -48,6 +49,7 @@ describe('bernstein', () => {
         for (let i = 0; i <= n; i++) s += bernstein(n, i, t);
         expect(Math.abs(s - 1)).toBeLessThanOrEqual(1e-13);
       }),
+      { seed: 20261215, numRuns: 100, endOnFailure: true },
     );
     expect(bernstein(3, 1, 0.5)).toBe(0.375);
     expect(bernstein(4, 2, 0.25)).toBeCloseTo(6 * 0.0625 * 0.5625, 15);
@@ -81,6 +83,7 @@ describe('bezierPoint', () => {
           expect(Math.abs(a - b), `coordinate ${a} vs ${b}`).toBeLessThanOrEqual(1e-9);
         }
       }),
+      { seed: 20261216, numRuns: 100, endOnFailure: true },
     );
     fc.assert(
       fc.property(fc.array(pt2, { minLength: 1, maxLength: 9 }), unitT, (pts, t) => {
@@ -89,6 +92,7 @@ describe('bezierPoint', () => {
         const r = refPoint(toVecs(pts), t);
         expect(Math.abs(p.x - r[0]) + Math.abs(p.y - r[1])).toBeLessThanOrEqual(2e-9);
       }),
+      { seed: 20261217, numRuns: 100, endOnFailure: true },
     );
   });
 
@@ -98,6 +102,7 @@ describe('bezierPoint', () => {
         expect(bezierPoint(pts, 0)).toEqual(pts[0]);
         expect(bezierPoint(pts, 1)).toEqual(pts[pts.length - 1]);
       }),
+      { seed: 20261218, numRuns: 100, endOnFailure: true },
     );
   });
 
@@ -197,6 +202,13 @@ describe('bezierPoint fast path (cubics) validates like the general path', () =>
       /mixed 2D and 3D/,
     );
     expect(() => bezierPoint(null as never, 0.5)).toThrow(/bezierPoint: curve/);
+    // A t that arithmetic would coerce into (0, 1) is still rejected by name.
+    expect(() => bezierPoint(gentleS, '0.5' as never)).toThrow(
+      /bezierPoint: t must be a finite number, got "0.5"/,
+    );
+    expect(() => bezierPoint(gentleS, [0.5] as never)).toThrow(/bezierPoint: t must be/);
+    expect(() => bezierPoint(turn3d, '0.5' as never)).toThrow(/bezierPoint: t must be/);
+    expect(() => bezierPoint(gentleS, Number.POSITIVE_INFINITY)).toThrow(RangeError);
     const like = { length: 4, 0: p3, 1: p3, 2: p3, 3: p3 };
     expect(() => bezierPoint(like as never, 0.5)).toThrow(TypeError);
     expect(() => bezierPoint([null, p3, p3, p3] as never, 0.5)).toThrow(
