@@ -32,7 +32,7 @@ function finite(v: number): number {
 /** Number of x-uniform cells. */
 const CELLS = 32;
 /** Numbers per cell. */
-const STRIDE = 8;
+const STRIDE = 10;
 /** Offset of the first cell. */
 const HEAD = 15;
 /**
@@ -41,7 +41,7 @@ const HEAD = 15;
  * 2^-54·t(1 − t) ≤ 2^-56: a few units of the last place of t, and relatively smaller towards
  * the ends, where a vanishing x' (x1 = 0 or x2 = 1) makes C large. NaN (a flat cell) fails.
  */
-const ACCEPT = 2 ** -52;
+const ACCEPT = 2 ** -20;
 /** Within 2^-20 of an end the safeguarded solve (dominant-term start, mirrored near 1) is used. */
 const TINY = 2 ** -20;
 
@@ -99,42 +99,51 @@ function table(x1: number, y1: number, x2: number, y2: number): number[] {
   let t = 0;
   let X = 0;
   let Xlo = 0;
-  let m = 1 / c;
+  let p1 = c;
+  let p2 = b;
   for (let k = 1, o = HEAD; k <= CELLS; k++, o += STRIDE) {
-    // The inverse series t + m·Δ − q·m³·Δ² (Δ = k/CELLS − X, m = 1/x', q = x''/2): within
-    // ~1e-4 of a cell on ordinary curves, and a safeguarded solve where it leaves (t, 1).
+    const m = 1 / p1;
+    // The inverse series t + m·Δ − p2·m³·Δ² (Δ = k/CELLS − X): within ~1e-4 of a cell on
+    // ordinary curves, and a safeguarded solve where it leaves (t, 1).
     const v = k / CELLS - X;
-    let tn = k === CELLS ? 1 : t + v * m - (3 * a * t + b) * m * m * m * v * v;
+    let tn = k === CELLS ? 1 : t + v * m - p2 * m * m * m * v * v;
     if (!(tn > t && tn < 1)) tn = solvePoly(a, b, c, k / CELLS, Number.NaN);
     const s = 1 - tn;
     const xs = ((ma * s + mb) * s + mc) * s;
     let Xn = tn > 0.5 ? 1 - xs : ((a * tn + b) * tn + c) * tn;
     let Xnlo = tn > 0.5 ? 1 - Xn - xs : 0;
-    let p1 = (3 * a * tn + 2 * b) * tn + c;
-    let p2 = 3 * a * tn + b;
+    let p1n = (3 * a * tn + 2 * b) * tn + c;
+    let p2n = 3 * a * tn + b;
     if (abc && Math.abs(Xn - (T[9] as number)) <= 2 * (T[14] as number)) {
-      [Xn, Xnlo, p1, p2] = ddNode(abc, tn) as [number, number, number, number];
+      [Xn, Xnlo, p1n, p2n] = ddNode(abc, tn) as [number, number, number, number];
     }
-    const mn = 1 / p1;
-    const id = 1 / (Xn - X);
-    const sec = (tn - t) * id;
+    // Quintic Hermite of t(x) on [X, Xn]: t, t' = 1/x' and t'' = −x''/x'³ at both ends.
+    const mn = 1 / p1n;
+    const h = Xn - X;
+    const g2 = -p2 * m * m * m;
+    const A = (tn - t - (m + g2 * h) * h) / (h * h * h);
+    const B = (mn - m - 2 * g2 * h) / (h * h);
+    const C = (-2 * p2n * mn * mn * mn - 2 * g2) / h;
     T[o] = X;
-    T[o + 1] = m;
-    T[o + 2] = (3 * sec - 2 * m - mn) * id;
-    T[o + 3] = (m + mn - 2 * sec) * id * id;
-    T[o + 6] = Xlo;
-    T[o + 7] = t;
-    if (k < CELLS) {
-      T[o + STRIDE + 4] = p1;
-      T[o + STRIDE + 5] = p2;
-    }
+    // A cell where x' drops below 2^-9 (around a flat inflection t0 = T[8]) is left to the
+    // inflection solve: Halley's error constant ~x'''/x' would be too large there.
+    const t0 = T[8] as number;
+    T[o + 1] =
+      Math.min(p1, p1n, t0 > t && t0 < tn ? (T[11] as number) : 1) < 2 ** -9 ? Number.NaN : m;
+    T[o + 2] = g2;
+    T[o + 3] = 10 * A - 4 * B + C / 2;
+    T[o + 4] = (7 * B - 15 * A - C) / h;
+    T[o + 5] = (C / 2 + 6 * A - 3 * B) / (h * h);
+    T[o + 6] = p1;
+    T[o + 7] = p2;
+    T[o + 8] = Xlo;
+    T[o + 9] = t;
     t = tn;
     X = Xn;
     Xlo = Xnlo;
-    m = mn;
+    p1 = p1n;
+    p2 = p2n;
   }
-  T[HEAD + 4] = c;
-  T[HEAD + 5] = b;
   return T;
 }
 
@@ -165,14 +174,13 @@ function slowSolve(T: readonly number[], x: number, t: number): number {
  */
 function halley(T: readonly number[], o: number, w: number, u: number): number {
   const a = T[0] as number;
-  const p1 = T[o + 4] as number;
-  const p2 = T[o + 5] as number;
-  const r = (T[o + 6] as number) - w + u * (p1 + u * (p2 + u * a));
+  const p1 = T[o + 6] as number;
+  const p2 = T[o + 7] as number;
+  const r = (T[o + 8] as number) - w + u * (p1 + u * (p2 + u * a));
   const d = p1 + u * (2 * p2 + 3 * a * u);
-  const q = p2 + 3 * a * u;
-  const step = (r * d) / (d * d - r * q);
-  const t = (T[o + 7] as number) + (u - step);
-  return step * step * Math.abs(step) * (q * q + Math.abs(a * d)) <= ACCEPT * d * d * t * (1 - t)
+  const step = (r * d) / (d * d - r * (p2 + 3 * a * u));
+  const t = (T[o + 9] as number) + (u - step);
+  return Math.abs(step) <= ACCEPT * t * (1 - t)
     ? u - step
     : REJECT + Math.max(-1, Math.min(1, u - step));
 }
@@ -191,29 +199,25 @@ const REJECT = 4;
  */
 function exactEasing(k: readonly number[]): EasingFunction {
   let T = PENDING;
-  const easing = (x: number): number => {
-    let t = -1;
-    if (x > TINY && x < 1 - TINY) {
-      const o = HEAD + STRIDE * ((x * CELLS) | 0);
-      const w = x - (T[o] as number);
-      let u = halley(
-        T,
-        o,
-        w,
-        w * ((T[o + 1] as number) + w * ((T[o + 2] as number) + w * (T[o + 3] as number))),
-      );
-      if (u > 2) u = halley(T, o, w, u - REJECT);
-      t = (T[o + 7] as number) + u;
-      if (u < 2) return bernstein(T[3] as number, T[4] as number, t);
-      t -= REJECT;
+  return (x: number): number => {
+    for (;;) {
+      let t = -1;
+      if (x > TINY && x < 1 - TINY) {
+        const o = HEAD + STRIDE * ((x * CELLS) | 0);
+        const w = x - (T[o] as number);
+        const g = (T[o + 3] as number) + w * ((T[o + 4] as number) + w * (T[o + 5] as number));
+        let u = halley(T, o, w, w * ((T[o + 1] as number) + w * ((T[o + 2] as number) + w * g)));
+        if (u > 2) u = halley(T, o, w, u - REJECT);
+        t = (T[o + 9] as number) + u;
+        if (u < 2) return bernstein(T[3] as number, T[4] as number, t);
+        t -= REJECT;
+      }
+      if (!(x > 0 && x < 1)) return extend(k, x);
+      if (T !== PENDING) return finite(slowSolve(T, x, t));
+      // First call inside (0, 1): build the table and answer as every later call will.
+      T = table(k[0] as number, k[1] as number, k[2] as number, k[3] as number);
     }
-    if (!(x > 0 && x < 1)) return extend(k, x);
-    if (T !== PENDING) return finite(slowSolve(T, x, t));
-    // First call inside (0, 1): build the table and answer as every later call will.
-    T = table(k[0] as number, k[1] as number, k[2] as number, k[3] as number);
-    return easing(x);
   };
-  return easing;
 }
 
 /** The easing at x outside (0, 1) (and at the ends): the end-tangent lines, NaN for NaN. */
