@@ -394,7 +394,12 @@ function mathFunction(c: Cursor, rawName: string, at: number): Typed {
       const value = k === 0 ? -INF : INF;
       return { value, type: middle.type, font: false };
     });
-    if (name === 'round' && args.length === 1) args.push({ value: 1, type: NUMBER, font: false });
+    if (name === 'round' && args.length === 1) {
+      if (!sameType((args[0] as Typed).type, NUMBER)) {
+        c.fail('round() needs a step for a value that is not a number', at);
+      }
+      args.push({ value: 1, type: NUMBER, font: false });
+    }
     const type = (args[0] as Typed).type;
     const angle = sameType(type, ANGLE);
     const number = sameType(type, NUMBER);
