@@ -2,8 +2,10 @@
  * Export of any continuous easing to the CSS `linear()` with the fewest points within a stated
  * accuracy: breadth-first search over a certified discretization of the tube |p − f| ≤ accuracy.
  *
- * 1. Grid. Nodes xⱼ start at every 1/1000; a cell [xⱼ, xⱼ₊₁] of width h is halved (up to 24
- *    times, down to 1/(1000·2²⁴)) while its *cell bound*
+ * 1. Grid. Nodes xⱼ start at every 1/1000 (1/500 for accuracy above 0.005, 1/200 above 0.02:
+ *    there segments are long, and the search is 5–15× faster for under 1 % more points); a cell
+ *    [xⱼ, xⱼ₊₁] of width h is halved (down to 1/(1000·2²⁴), or 5 or 2 times that) while its
+ *    *cell bound*
  *        rⱼ = max(h·|f′(xⱼ₊₁) − f′(xⱼ)|/4, |f(xⱼ₊₁) − f(xⱼ) − h·(f′(xⱼ) + f′(xⱼ₊₁))/2|)
  *    exceeds accuracy/4. rⱼ bounds how far f strays from its own chord inside the cell: the
  *    first term is exact for a kink (h·|Δf′|·u(1 − u) ≤ h·|Δf′|/4) and twice the exact value
@@ -32,10 +34,11 @@
  *    state matters: greedy farthest reach from one vertex is not optimal (a vertex short of the
  *    farthest can leave a better way on; the tests show cases).
  * 4. Fewest characters. Each layer of the search is expanded cheapest first (the length of the
- *    node's percentage plus the output's text), so among the shortest paths the search prefers
- *    short text (a tie-break, not an optimum). Outputs print with at most d decimals, trailing
- *    zeros dropped; a percentage only where the spec's fill-in (evenly spaced runs between known
- *    inputs, 0 and 100 % at the ends) would not give the same input.
+ *    node's percentage, plus 1 unless the output is a multiple of 10 lattice steps), so among the
+ *    shortest paths the search prefers short text (a tie-break, not an optimum). Outputs print
+ *    with at most d decimals, trailing zeros dropped; a percentage only where the spec's fill-in
+ *    (evenly spaced runs between known inputs, 0 and 100 % at the ends) would not give the same
+ *    input.
  * 5. Floating point. Outputs are exact lattice decimals and inputs exact decimal percentages,
  *    which Chromium (and `parseEasing`) read to the nearest double; the sweep's arithmetic, that
  *    reading and Chromium's interpolation yₐ + ((x − xₐ)/(x_b − xₐ))·(y_b − yₐ) each err by a few
@@ -55,11 +58,12 @@ export interface ToLinearOptions {
   readonly maxPoints?: number;
 }
 
-/** The coarse grid: 1/1000, i.e. percentages with one decimal. */
+/** The finest coarse grid: 1/1000, i.e. percentages with one decimal. */
 const BASE = 1000;
 /**
- * At most 24 halvings: the finest cell is 1/(1000·2²⁴) ≈ 6e−11, fine enough for circIn's vertical
- * tangent at 1e−5; such a node prints with up to 25 decimals, ordinary ones with one.
+ * Cells halve while their width in units of 1/(1000·2²⁴) ≈ 6e−11 is even: 24 halvings of 1/1000,
+ * fine enough for circIn's vertical tangent at 1e−5; such a node prints with up to 25 decimals,
+ * ordinary ones with one.
  */
 const DEPTH = 24;
 
@@ -74,7 +78,7 @@ interface Grid {
 
 const UNIT = BASE * 2 ** DEPTH;
 
-function buildGrid(f: EasingFunction, df: EasingFunction, limit: number): Grid {
+function buildGrid(f: EasingFunction, df: EasingFunction, limit: number, cells: number): Grid {
   const n: number[] = [];
   const x: number[] = [];
   const y: number[] = [];
@@ -83,7 +87,7 @@ function buildGrid(f: EasingFunction, df: EasingFunction, limit: number): Grid {
   const cell = (k0: number, y0: number, d0: number, k1: number, y1: number, d1: number) => {
     const h = (k1 - k0) / UNIT;
     const bound = Math.max((h * Math.abs(d1 - d0)) / 4, Math.abs(y1 - y0 - (h * (d0 + d1)) / 2));
-    if (!(bound <= limit) && k1 - k0 > 1) {
+    if (!(bound <= limit) && (k1 - k0) % 2 === 0) {
       const km = (k0 + k1) / 2;
       const xm = km / UNIT;
       const ym = f(xm);
@@ -97,10 +101,10 @@ function buildGrid(f: EasingFunction, df: EasingFunction, limit: number): Grid {
     y.push(y0);
     r.push(bound <= limit ? bound : Math.min(bound, sampled(f, k0, y0, k1, y1)));
   };
-  const step = UNIT / BASE;
+  const step = UNIT / cells;
   let y0 = f(0);
   let d0 = df(0);
-  for (let i = 0; i < BASE; i++) {
+  for (let i = 0; i < cells; i++) {
     const k1 = (i + 1) * step;
     const y1 = f(k1 / UNIT);
     const d1 = df(k1 / UNIT);
@@ -150,20 +154,20 @@ function percent(k: number): string {
  * The fewest-point polyline through the windows [lo[j], hi[j]] at the inputs x[j] (increasing),
  * in lattice units: vertices at nodes with integer outputs, from ⌈lo[0]⌉ to the first state
  * reached at the last node, as [node, output] pairs (step 3 above); `undefined` when there is
- * none. Each layer of the search is expanded cheapest first by `cost(node, output)`, so that
- * among the shortest paths it prefers short text (a tie-break, not an optimum). Exported for the
- * optimality test; not part of the presets entry.
+ * none. Each layer of the search is expanded cheapest first, by `cost[node]` plus 1 unless the
+ * output is a multiple of 10, so that among the shortest paths it prefers short text (a
+ * tie-break, not an optimum). Exported for the optimality test; not part of the presets entry.
  */
 export function shortestPolyline(
   x: readonly number[],
   lo: readonly number[],
   hi: readonly number[],
-  cost: (node: number, output: number) => number = () => 0,
+  cost: readonly number[] = [],
 ): [number, number][] | undefined {
   const n = x.length;
-  // State s = node·w + (output − ⌈lo[node]⌉); prev[s] is the state it was first reached from.
+  // State s = node·w + (output − ⌈lo[node]⌉); prev[s] − 1 is the state it was first reached from.
   const w = Math.ceil(lo.reduce((m, l, j) => Math.max(m, (hi[j] as number) - l), 0)) + 2;
-  const prev = new Int32Array(n * w).fill(-1);
+  const prev = new Int32Array(n * w);
   const price = new Float64Array(n * w);
   // Unvisited states per node (a node with none is only swept through).
   const left = hi.map((h, j) => Math.floor(h) - Math.ceil(lo[j] as number) + 1);
@@ -171,18 +175,18 @@ export function shortestPolyline(
     const j = Math.floor(s / w);
     return [j, Math.ceil(lo[j] as number) + (s % w)];
   };
-  prev[0] = 0;
-  let found = -1;
+  prev[0] = 1;
   let layer = [0];
-  search: while (layer.length) {
+  while (layer.length) {
     const next: number[] = [];
     layer.sort((a, b) => (price[a] as number) - (price[b] as number));
     for (const s of layer) {
       const [i, u] = at(s);
+      const xi = x[i] as number;
       let low = Number.NEGATIVE_INFINITY;
       let high = Number.POSITIVE_INFINITY;
       for (let m = i + 1; m < n; m++) {
-        const d = (x[m] as number) - (x[i] as number);
+        const d = (x[m] as number) - xi;
         low = Math.max(low, ((lo[m] as number) - u) / d);
         high = Math.min(high, ((hi[m] as number) - u) / d);
         if (!(low <= high)) break;
@@ -191,27 +195,22 @@ export function shortestPolyline(
         const b = Math.min(hi[m] as number, u + high * d);
         for (let k = Math.max(a, Math.ceil(u + low * d)); k <= b; k++) {
           const t = m * w + k - a;
-          if (prev[t] !== -1) continue;
-          prev[t] = s;
-          price[t] = cost(m, k);
+          if (prev[t]) continue;
+          prev[t] = s + 1;
+          price[t] = (cost[m] ?? 0) + (k % 10 ? 1 : 0);
           left[m]--;
           next.push(t);
           if (m === n - 1) {
-            found = t;
-            break search;
+            const path = [at(t)];
+            for (let p = t; p; path.unshift(at(p))) p = (prev[p] as number) - 1;
+            return path;
           }
         }
       }
     }
     layer = next;
   }
-  if (found < 0) return undefined;
-  const path = [at(found)];
-  for (let s = found; s; ) {
-    s = prev[s] as number;
-    path.unshift(at(s));
-  }
-  return path;
+  return undefined;
 }
 
 /**
@@ -239,7 +238,17 @@ export function toLinear(
   ) {
     rangeError('toLinear', 'maxPoints', 'an integer ≥ 2', maxPoints);
   }
-  const { n: num, x, y, r } = buildGrid(easing, easingDerivative(easing), accuracy / 4);
+  const {
+    n: num,
+    x,
+    y,
+    r,
+  } = buildGrid(
+    easing,
+    easingDerivative(easing),
+    accuracy / 4,
+    accuracy > 0.02 ? 200 : accuracy > 0.005 ? 500 : BASE,
+  );
   const sigma = accuracy / 256;
   const digits = Math.max(0, Math.ceil(Math.log10(10 / accuracy)));
   // Lattice step: the largest of 5, 2, 1 × 10^−digits that is ≤ accuracy/10.
@@ -255,8 +264,12 @@ export function toLinear(
     if (!(end >= (lo[j] as number) && end <= (hi[j] as number))) return undefined;
     lo[j] = hi[j] = end;
   }
-  const pct = num.map((k) => percent(k).length);
-  const path = shortestPolyline(x, lo, hi, (j, k) => (pct[j] as number) + String(k / scale).length);
+  const path = shortestPolyline(
+    x,
+    lo,
+    hi,
+    num.map((k) => percent(k).length),
+  );
   if (path === undefined || path.length > maxPoints) return undefined;
   const nodes = path.map((p) => p[0]);
   const values = path.map((p) => p[1] / scale);
