@@ -101,8 +101,8 @@ function table(x1: number, y1: number, x2: number, y2: number): number[] {
   let Xlo = 0;
   let p1 = c;
   let p2 = b;
+  let m = 1 / c;
   for (let k = 1, o = HEAD; k <= CELLS; k++, o += STRIDE) {
-    const m = 1 / p1;
     // The inverse series t + m·Δ − p2·m³·Δ² (Δ = k/CELLS − X): within ~1e-4 of a cell on
     // ordinary curves, and a safeguarded solve where it leaves (t, 1).
     const v = k / CELLS - X;
@@ -120,20 +120,21 @@ function table(x1: number, y1: number, x2: number, y2: number): number[] {
     // Quintic Hermite of t(x) on [X, Xn]: t, t' = 1/x' and t'' = −x''/x'³ at both ends.
     const mn = 1 / p1n;
     const h = Xn - X;
+    const ih = 1 / h;
     const g2 = -p2 * m * m * m;
-    const A = (tn - t - (m + g2 * h) * h) / (h * h * h);
-    const B = (mn - m - 2 * g2 * h) / (h * h);
-    const C = (-2 * p2n * mn * mn * mn - 2 * g2) / h;
+    const A = (tn - t - (m + g2 * h) * h) * ih * ih * ih;
+    const B = (mn - m - 2 * g2 * h) * ih * ih;
+    const C = (-2 * p2n * mn * mn * mn - 2 * g2) * ih;
     T[o] = X;
-    // A cell where x' drops below 2^-9 (around a flat inflection t0 = T[8]) is left to the
-    // inflection solve: Halley's error constant ~x'''/x' would be too large there.
+    // A cell where x' drops below 2^-9 (a flat end, or around a flat inflection t0 = T[8]) is
+    // left to the safeguarded solves: Halley's error constant ~x'''/x' is too large there.
     const t0 = T[8] as number;
     T[o + 1] =
       Math.min(p1, p1n, t0 > t && t0 < tn ? (T[11] as number) : 1) < 2 ** -9 ? Number.NaN : m;
     T[o + 2] = g2;
     T[o + 3] = 10 * A - 4 * B + C / 2;
-    T[o + 4] = (7 * B - 15 * A - C) / h;
-    T[o + 5] = (C / 2 + 6 * A - 3 * B) / (h * h);
+    T[o + 4] = (7 * B - 15 * A - C) * ih;
+    T[o + 5] = (C / 2 + 6 * A - 3 * B) * ih * ih;
     T[o + 6] = p1;
     T[o + 7] = p2;
     T[o + 8] = Xlo;
@@ -143,6 +144,7 @@ function table(x1: number, y1: number, x2: number, y2: number): number[] {
     Xlo = Xnlo;
     p1 = p1n;
     p2 = p2n;
+    m = mn;
   }
   return T;
 }
