@@ -401,7 +401,7 @@ for (const n of [1_000, 10_000, 100_000]) {
   const gsapWarm = gsapRow?.warm ?? Number.NaN;
   console.log(`\nN = ${n}`);
   console.log(
-    '| contender | ns / tween / frame | × casteljau | bytes / frame | create + first frame, cold (ns / tween) | warm, best of ${warmRounds(n)} | max |error| | heap kept after teardown (MB) |',
+    `| contender | ns / tween / frame | × casteljau | bytes / frame | create + first frame, cold (ns / tween) | warm, best of ${warmRounds(n)} | max |error| | heap kept after teardown (MB) |`,
   );
   console.log('|---|---:|---:|---:|---:|---:|---:|---:|');
   for (const [name, r] of rows) {
@@ -434,3 +434,5 @@ const release = releaseCheck();
 console.log(
   `\n10^6 create-and-finish cycles: heapUsed ${(release.before / 1e6).toFixed(2)} MB → ${(release.after / 1e6).toFixed(2)} MB (Δ ${((release.after - release.before) / 1e3).toFixed(1)} kB)`,
 );
+// Some contender leaves a timer behind; the parent process waits for this one to exit.
+process.exit(0);

@@ -115,6 +115,8 @@ export interface SchedulerSystem {
 const NOWHERE = 0;
 const ACTIVE = 1;
 const SLEEPING = 2;
+/** Added while the active array is being sampled (from `onError`): joins it after the pass. */
+const LATE = 3;
 
 const EV_START = 1;
 const EV_REPEAT = 2;
@@ -164,6 +166,11 @@ function invalidState(message: string): Error {
 }
 
 function noop(): void {}
+
+/** What a free slot of the easing column holds (not the easing of a released tween). */
+function idle(x: number): number {
+  return x;
+}
 
 const NO_OPTIONS: AnimateOptions = /*#__PURE__*/ Object.freeze({});
 
@@ -605,7 +612,13 @@ export class Scheduler {
   private _stepOrigin = 0;
   private _stepCount = 0;
 
-  private readonly _active: Tween[] = [];
+  // The dense active array: slots [0, _count) hold tweens. The columns never shrink (a slot
+  // past _count holds null, '' and `idle`, so it keeps nothing alive): a burst of 10^5 new
+  // tweens after the last one ended grows nothing.
+  private readonly _active: (Tween | null)[] = [];
+  private _count = 0;
+  private _sampling = false;
+  private readonly _late: (Tween | null)[] = [];
   // The active array's struct-of-arrays copy, row i for _active[i] (see _setFast).
   private _data = new Float64Array(64 * STRIDE);
   private readonly _easings: BeforeFlagEasing[] = [];
@@ -682,12 +695,12 @@ export class Scheduler {
 
   /** How many tweens the next tick samples (active and pending; sleepers cost nothing). */
   get activeCount(): number {
-    return this._active.length;
+    return this._count;
   }
 
   /** How many tweens are active, sleeping or pending (those the scheduler holds a reference to). */
   get size(): number {
-    return this._active.length + this._heap.length;
+    return this._count + this._heap.length;
   }
 
   /**
@@ -887,7 +900,20 @@ export class Scheduler {
       while (heap.length > 0 && (this._wakes[0] as number) <= time) {
         this._add(this._heapPop());
       }
-      this._sampleActive();
+      this._sampling = true;
+      try {
+        this._sampleActive();
+      } finally {
+        this._sampling = false;
+      }
+      const late = this._late;
+      for (let i = 0; i < late.length; i++) {
+        const tween = late[i];
+        if (tween === null || tween === undefined) continue;
+        tween._where = NOWHERE;
+        this._add(tween);
+      }
+      late.length = 0;
       const systems = this._systems;
       for (let i = 0; i < systems.length; i++) {
         try {
@@ -922,7 +948,7 @@ export class Scheduler {
     const easings = this._easings;
     const targets = this._targets;
     const keys = this._keys;
-    for (let i = 0; i < active.length; i++) {
+    for (let i = 0; i < this._count; i++) {
       const o = i * STRIDE;
       const flags = data[o + F_FLAGS] as number;
       if (flags !== 0) {
@@ -1254,14 +1280,26 @@ export class Scheduler {
   }
 
   private _add(tween: Tween): void {
-    if (tween._where === ACTIVE) return;
-    const i = this._active.length;
+    if (tween._where === ACTIVE || tween._where === LATE) return;
+    if (this._sampling) {
+      tween._where = LATE;
+      tween._index = this._late.length;
+      this._late.push(tween);
+      return;
+    }
+    const i = this._count++;
     tween._where = ACTIVE;
     tween._index = i;
-    this._active.push(tween);
-    this._easings.push(tween._effect.timing.easing);
-    this._targets.push(null);
-    this._keys.push('');
+    const easing = tween._effect.timing.easing;
+    if (i < this._active.length) {
+      this._active[i] = tween;
+      this._easings[i] = easing;
+    } else {
+      this._active.push(tween);
+      this._easings.push(easing);
+      this._targets.push(null);
+      this._keys.push('');
+    }
     if ((i + 1) * STRIDE > this._data.length) this._reserve(i + 1);
     this._data[i * STRIDE + F_FLAGS] = 0;
     this._wakeClock();
@@ -1282,22 +1320,24 @@ export class Scheduler {
     if (where === NOWHERE) return;
     const index = tween._index;
     if (where === SLEEPING) this._heapRemove(index);
+    else if (where === LATE) this._late[index] = null;
     else {
       const list = this._active;
       if (list[index] !== tween) return;
-      const lastIndex = list.length - 1;
-      const last = list.pop() as Tween;
-      const easing = this._easings.pop() as BeforeFlagEasing;
-      const target = this._targets.pop() as Record<string, unknown> | null;
-      const key = this._keys.pop() as string;
+      const lastIndex = --this._count;
+      const last = list[lastIndex] as Tween;
       if (last !== tween) {
         list[index] = last;
         last._index = index;
-        this._easings[index] = easing;
-        this._targets[index] = target;
-        this._keys[index] = key;
+        this._easings[index] = this._easings[lastIndex] as BeforeFlagEasing;
+        this._targets[index] = this._targets[lastIndex] as Record<string, unknown> | null;
+        this._keys[index] = this._keys[lastIndex] as string;
         this._data.copyWithin(index * STRIDE, lastIndex * STRIDE, lastIndex * STRIDE + STRIDE);
       }
+      list[lastIndex] = null;
+      this._easings[lastIndex] = idle;
+      this._targets[lastIndex] = null;
+      this._keys[lastIndex] = '';
     }
     tween._where = NOWHERE;
     tween._index = -1;

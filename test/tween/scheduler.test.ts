@@ -541,6 +541,36 @@ describe('the first sample of a new tween', () => {
     expect(starts).toBe(1);
   });
 
+  it('a tween created from onError in the middle of a pass is first sampled on the next tick', () => {
+    const o = { x: -1 };
+    const others = Array.from({ length: 5 }, () => ({ x: 0 }));
+    let created: Tween | undefined;
+    const s = new Scheduler({
+      onError: () => {
+        created = s.animate(o, { x: [0, 100] }, 1000);
+      },
+    });
+    s.tick(0);
+    s.play({
+      timing: normalizeTiming({ duration: 1000 }),
+      apply: () => {
+        throw new Error('boom');
+      },
+      clear: () => {},
+    });
+    for (const other of others) s.animate(other, { x: [0, 100] }, 1000);
+    s.tick(100); // the throwing effect is sampled first, its onError creates a tween
+    expect(created?.pending).toBe(true);
+    expect(o.x).toBe(-1);
+    expect(others.map((other) => other.x)).toEqual([0, 0, 0, 0, 0]);
+    s.tick(200);
+    expect(created?.startTime).toBe(200);
+    expect(o.x).toBe(0);
+    s.tick(450);
+    expect(o.x).toBe(25);
+    expect(others.map((other) => other.x)).toEqual([35, 35, 35, 35, 35]);
+  });
+
   it('finish() before the first tick completes once and leaves nothing behind', () => {
     const s = new Scheduler();
     const o = { x: 0 };
