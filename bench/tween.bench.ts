@@ -263,7 +263,10 @@ function measure(c: Contender, n: number): Result {
   c.setup(objects);
   const create = ((now() - c0) * 1e6) / n;
   let t = T0;
-  for (let f = 0; f < 30; f++) {
+  // Warm-up: at least 3·10^5 tween-frames (300 frames at N = 10^3, where 30 left the hot loop
+  // of some contenders, casteljau's included, still between a deopt and its re-optimisation).
+  const warmFrames = Math.max(30, Math.ceil(3e5 / n));
+  for (let f = 0; f < warmFrames; f++) {
     t += DT;
     c.frame(t);
   }
@@ -278,8 +281,14 @@ function measure(c: Contender, n: number): Result {
     }
     best = Math.min(best, (now() - r0) / framesPerRound);
   }
-  // Allocation: heapUsed across frames after a full GC.
+  // Allocation: heapUsed across frames after a full GC, and 20 frames after it (a full GC can
+  // throw away optimised code whose embedded objects died, and the frames until it is
+  // re-optimised run unoptimised and box their numbers: that is the JIT, not the steady state).
   gc();
+  for (let f = 0; f < 20; f++) {
+    t += DT;
+    c.frame(t);
+  }
   const frames = Math.max(5, Math.min(200, Math.round(2e6 / n)));
   const h0 = process.memoryUsage().heapUsed;
   for (let f = 0; f < frames; f++) {
