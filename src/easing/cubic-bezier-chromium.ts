@@ -16,11 +16,9 @@ const MAX_NEWTON_ITERATIONS = 4;
 /** `CUBIC_BEZIER_SPLINE_SAMPLES`: x(t) is tabulated at t = i/10, i = 0..10. */
 const SPLINE_SAMPLES = 11;
 
-/** `CubicBezier::ToFinite`: ±Infinity → ±DBL_MAX, everything else unchanged. */
-function toFinite(value: number): number {
-  if (value === Number.POSITIVE_INFINITY) return Number.MAX_VALUE;
-  if (value === Number.NEGATIVE_INFINITY) return -Number.MAX_VALUE;
-  return value;
+/** `CubicBezier::ToFinite`: ±Infinity → ±DBL_MAX, everything else (NaN, −0) unchanged. */
+export function toFinite(value: number): number {
+  return Math.min(Number.MAX_VALUE, Math.max(-Number.MAX_VALUE, value));
 }
 
 /**

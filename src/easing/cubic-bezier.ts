@@ -3,23 +3,18 @@
  * P0 = (0, 0), P1 = (x1, y1), P2 = (x2, y2), P3 = (1, 1), read as y as a function of x.
  */
 import { assertFinite, assertInRange, rangeError, typeError } from '../internal/assert';
-import { chromiumCubicBezier, gradient } from './cubic-bezier-chromium';
+import { chromiumCubicBezier, gradient, toFinite } from './cubic-bezier-chromium';
 import { registerEasing } from './registry';
 import type { CompatOptions, EasingFunction } from './types';
 
 const MAX = Number.MAX_VALUE;
-
-/** Clamps to the finite doubles (Chromium's `ToFinite`); NaN passes through. */
-function finite(v: number): number {
-  return Math.min(MAX, Math.max(-MAX, v));
-}
 
 // ------------------------------------------------------------------ the per-curve table
 //
 // The easing keeps one unboxed double array T per curve, built on the first call inside (0, 1):
 //   T[0..14]: a, b, c, y1, y2 (the curve: x(t) = ((a·t + b)·t + c)·t, y's control values);
 //             ma, mb, mc (the mirrored curve x̃(s) = 1 − x(1 − s)); t0, x0, x0lo, p, q, ai, w
-//             (the flat inflection, see `inflection`; w = −1 when there is none);
+//             (the flat inflection, see `inflection`; NaN when there is none);
 //   then CELLS cells of STRIDE numbers, cell k for x in [k/CELLS, (k + 1)/CELLS):
 //     X, g1, g2, g3, p1, p2, Xlo, t: a node t ≈ t(k/CELLS) with X + Xlo = x(t) (the low part
 //     from the mirrored curve when t > 1/2, so that it is accurate to ~1e-17 · (1 − X)), the
@@ -215,7 +210,7 @@ function exactEasing(k: readonly number[]): EasingFunction {
         t -= REJECT;
       }
       if (!(x > 0 && x < 1)) return extend(k, x);
-      if (T !== PENDING) return finite(slowSolve(T, x, t));
+      if (T !== PENDING) return toFinite(slowSolve(T, x, t));
       // First call inside (0, 1): build the table and answer as every later call will.
       T = table(k[0] as number, k[1] as number, k[2] as number, k[3] as number);
     }
@@ -229,12 +224,12 @@ function extend(k: readonly number[], x: number): number {
   const x2 = k[2] as number;
   const y2 = k[3] as number;
   if (x <= 0) {
-    const g = finite(gradient(x1, y1, x2, y2));
-    return x === 0 || g === 0 ? 0 : finite(0 + g * x);
+    const g = toFinite(gradient(x1, y1, x2, y2));
+    return x === 0 || g === 0 ? 0 : toFinite(0 + g * x);
   }
   if (x >= 1) {
-    const g = finite(gradient(1 - x2, 1 - y2, 1 - x1, 1 - y1));
-    return x === 1 || g === 0 ? 1 : finite(1 + g * (x - 1));
+    const g = toFinite(gradient(1 - x2, 1 - y2, 1 - x1, 1 - y1));
+    return x === 1 || g === 0 ? 1 : toFinite(1 + g * (x - 1));
   }
   return x;
 }
@@ -362,41 +357,56 @@ function smallRootGuess(a: number, b: number, c: number, x: number): number {
 }
 
 /**
- * The t in [0, 1] with ((a·t + b)·t + c)·t = x, for a non-decreasing cubic: safeguarded
- * Halley iteration (a step that leaves the bracket is replaced by bisection), stopping when the
- * step in t is below one unit in the last place. It never evaluates outside the bracket, so it
- * cannot converge to a root outside [0, 1]. Within 2^-20 of 0 (or without a usable guess) it
- * starts from the one-term balance, since a guess is on the wrong scale there whenever a higher
- * power of t dominates (x1 ≈ 0).
+ * The u in (lo, hi) with e0 + (e1 + u·(p + u·(q + a·u))) = 0 for a cubic that increases on the
+ * bracket: safeguarded Halley iteration from u (a step that leaves the bracket is replaced by
+ * bisection, geometric while the bracket spans orders of magnitude above 0), stopping when
+ * the step in u is below one unit in the last place. It never evaluates outside the bracket,
+ * so it cannot converge to a root outside it.
  */
-function solvePoly(a: number, b: number, c: number, x: number, guess: number): number {
-  let lo = 0;
-  let hi = 1;
-  let t = guess > 0 && guess < 1 && x > TINY ? guess : smallRootGuess(a, b, c, x);
+function halleySolve(
+  e0: number,
+  e1: number,
+  p: number,
+  q: number,
+  a: number,
+  lo: number,
+  hi: number,
+  u: number,
+): number {
   for (let i = 0; i < MAX_STEPS; i++) {
-    const f = ((a * t + b) * t + c) * t - x;
-    if (f < 0) lo = t;
-    else if (f > 0) hi = t;
-    else return t;
+    const f = e0 + (e1 + u * (p + u * (q + a * u)));
+    if (f < 0) lo = u;
+    else if (f > 0) hi = u;
+    else return u;
     // Halley, written through r = f/x' so that no intermediate under- or overflows.
-    const d = (3 * a * t + 2 * b) * t + c;
+    const d = p + u * (2 * q + 3 * a * u);
     const r = f / d;
-    let next = t - r / (1 - (r * (3 * a * t + b)) / d);
-    if (Math.abs(next - t) <= 2.3e-16 * t) return next;
+    let next = u - r / (1 - (r * (q + 3 * a * u)) / d);
+    if (Math.abs(next - u) <= 2.3e-16 * Math.abs(u)) return next;
     if (!(next > lo && next < hi)) {
       next = lo > 0 && hi > 64 * lo ? Math.sqrt(lo * hi) : 0.5 * (lo + hi);
     }
-    t = next;
-    if (hi - lo <= 2.3e-16 * hi) return t;
+    u = next;
+    if (hi - lo <= 2.3e-16 * Math.max(-lo, hi)) break;
   }
-  return t;
+  return u;
+}
+
+/**
+ * The t in [0, 1] with ((a·t + b)·t + c)·t = x for a non-decreasing cubic (`halleySolve`).
+ * Within 2^-20 of 0 (or without a usable guess) it starts from the one-term balance, since a
+ * guess is on the wrong scale there whenever a higher power of t dominates (x1 ≈ 0).
+ */
+function solvePoly(a: number, b: number, c: number, x: number, guess: number): number {
+  const t = guess > 0 && guess < 1 && x > TINY ? guess : smallRootGuess(a, b, c, x);
+  return halleySolve(-x, 0, c, b, a, 0, 1, t);
 }
 
 /**
  * The same solve around the inflection t0 of x(t), in u = t − t0 (T[8..13] = t0, x0, x0lo, P,
- * Q, a): x(t0 + u) − x = (x0 − x) + x0lo + u·(P + u·(Q + a·u)). The residual is accurate to a
- * few ulps of its own terms, so a vanishing slope at t0 (cubic-bezier(1, 0, 0, 1)) costs no
- * precision.
+ * Q, a): x(t0 + u) − x = (x0 − x) + x0lo + u·(P + u·(Q + a·u)), from the cube-root guess. The
+ * residual is accurate to a few ulps of its own terms, so a vanishing slope at t0
+ * (cubic-bezier(1, 0, 0, 1)) costs no precision.
  */
 function solveInflection(T: readonly number[], x: number): number {
   const [t0, x0, x0lo, p, q, a] = T.slice(8, 14) as [
@@ -407,24 +417,8 @@ function solveInflection(T: readonly number[], x: number): number {
     number,
     number,
   ];
-  let lo = -t0;
-  let hi = 1 - t0;
-  let u = Math.cbrt((x - x0 - x0lo) / a);
-  if (!(u > lo && u < hi)) u = 0;
-  for (let i = 0; i < MAX_STEPS; i++) {
-    const f = x0 - x + (x0lo + u * (p + u * (q + a * u)));
-    if (f < 0) lo = u;
-    else if (f > 0) hi = u;
-    else return u;
-    const d = p + u * (2 * q + 3 * a * u);
-    const r = f / d;
-    let next = u - r / (1 - (r * (q + 3 * a * u)) / d);
-    if (Math.abs(next - u) <= 2.3e-16 * Math.abs(u)) return next;
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    u = next;
-    if (hi - lo <= 2.3e-16 * Math.max(-lo, hi)) break;
-  }
-  return u;
+  const u = Math.cbrt((x - x0 - x0lo) / a);
+  return halleySolve(x0 - x, x0lo, p, q, a, -t0, 1 - t0, u > -t0 && u < 1 - t0 ? u : 0);
 }
 
 // ------------------------------------------------------------------ the factory
@@ -521,13 +515,13 @@ function slope(ax: number, bx: number, y1: number, y2: number, t: number, dx1: n
   const q1 = y1 / 4;
   const q2 = y2 / 4;
   const dy1 = q1 * ((1 - t) * (1 - 3 * t)) + q2 * (t * (2 - 3 * t)) + (t * t) / 4;
-  if (dx1 > 0) return finite((dy1 / dx1) * 12);
+  if (dx1 > 0) return toFinite((dy1 / dx1) * 12);
   if (dy1 !== 0) return dy1 > 0 ? MAX : -MAX;
   const dx2 = 3 * ax * t + bx;
   const dy2 = q1 * (3 * t - 2) + q2 * (1 - 3 * t) + t / 4;
-  if (dx2 !== 0) return finite((dy2 / dx2) * 12);
+  if (dx2 !== 0) return toFinite((dy2 / dx2) * 12);
   if (dy2 !== 0) return dy2 * (t < 0.5 ? 1 : -1) > 0 ? MAX : -MAX;
-  return finite(((3 * q1 - 3 * q2 + 0.25) / ax) * 4);
+  return toFinite(((3 * q1 - 3 * q2 + 0.25) / ax) * 4);
 }
 
 /**
@@ -543,9 +537,9 @@ export function cubicBezierSlope(x1: number, y1: number, x2: number, y2: number)
   return (x: number): number => {
     if (!(x >= 0 && x <= 1)) {
       return x < 0
-        ? finite(gradient(x1, y1, x2, y2)) + 0
+        ? toFinite(gradient(x1, y1, x2, y2)) + 0
         : x > 1
-          ? finite(gradient(1 - x2, 1 - y2, 1 - x1, 1 - y1)) + 0
+          ? toFinite(gradient(1 - x2, 1 - y2, 1 - x1, 1 - y1)) + 0
           : x;
     }
     T ??= head(x1, y1, x2, y2);
