@@ -12,9 +12,9 @@
  *  4. Building the table: arcLength(curve) per cubic segment vs three.js updateArcLengths().
  *  5. Nearest point: bezierNearest vs bezier-js project().
  * Inputs are pre-generated (seeded), each contender is checked for correct values first, there is
- * a warm-up, then 9 rounds with the contenders of each question interleaved (A B A B …) so that
- * load changes hit all of them alike; the median is reported. The machine is shared: only ratios within one
- * run mean anything.
+ * a warm-up, then 9 rounds with the contenders of each question interleaved (A B, B A, …) so that
+ * load changes hit all of them alike; the median time and the median per-round ratio are reported.
+ * The machine is shared: only ratios within one run mean anything.
  */
 import { createRequire } from 'node:module';
 import * as THREE from 'three';
@@ -48,6 +48,7 @@ const random = (): number => {
 };
 
 const gc = (globalThis as { gc?: () => void }).gc;
+const bezierPointLocal = bezierPoint;
 
 /** A contender: `body(n)` runs n calls and returns a checksum. */
 interface Job {
@@ -62,13 +63,19 @@ interface Row {
   name: string;
   job: Job;
   ns: number;
+  ratio: number;
   note: string;
 }
 const rows: Row[] = [];
 const add = (group: string, name: string, job: Job, note = '') =>
-  rows.push({ group, name, job, ns: 0, note });
+  rows.push({ group, name, job, ns: 0, ratio: 1, note });
 
-/** Times each question's contenders in 9 interleaved rounds after a warm-up; keeps medians. */
+/**
+ * Times each question's contenders in 9 interleaved rounds after a warm-up; keeps the median ns and
+ * the median of the per-round ratios to the first contender. Within a round the contenders run
+ * back to back, in alternating order (A B, then B A), so a load burst on the shared machine that
+ * outlasts a pair hits both sides of the ratio alike.
+ */
 function runAll() {
   const groups = [...new Set(rows.map((r) => r.group))];
   let sink = 0;
@@ -77,15 +84,20 @@ function runAll() {
     for (const m of members) for (let w = 0; w < 3; w++) sink += m.job.body(m.job.n);
     const times = members.map((): number[] => []);
     for (let round = 0; round < 9; round++) {
-      members.forEach((m, i) => {
+      const order = members.map((_, i) => i);
+      if (round % 2) order.reverse();
+      for (const i of order) {
+        const m = members[i];
         gc?.();
         const t0 = performance.now();
         sink += m.job.body(m.job.n);
         times[i].push(((performance.now() - t0) * 1e6) / m.job.n);
-      });
+      }
     }
+    const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[xs.length >> 1];
     members.forEach((m, i) => {
-      m.ns = times[i].sort((a, b) => a - b)[4];
+      m.ns = median(times[i]);
+      m.ratio = median(times[i].map((t, round) => t / times[0][round]));
     });
   }
   if (Number.isNaN(sink)) throw new Error('bench: NaN checksum');
@@ -157,12 +169,29 @@ function refS(P: Point2[], t: number): number {
     }
     return acc;
   };
+  // The same call through a module-level const, as in a bundle (esbuild emits one scope with a
+  // plain function declaration): V8 then folds the callee, as it folds S and us in the floor.
+  // Through the ESM import binding it reloads the binding and checks it on every iteration.
+  const local = (n: number) => {
+    let acc = 0;
+    for (let i = 0; i < n; i++) {
+      const p = bezierPointLocal(S, us[i & (N - 1)]);
+      acc += p.x + p.y;
+    }
+    return acc;
+  };
   check(Math.abs(inline(N) - ours(N)) < 1e-6, 'bezierPoint disagrees with the inline formula');
+  check(Math.abs(inline(N) - local(N)) < 1e-6, 'bezierPoint disagrees with the inline formula');
   add('bezierPoint (cubic, 2D)', 'inline Bernstein formula (floor)', measure(inline, 2_000_000));
   add(
     'bezierPoint (cubic, 2D)',
-    'casteljau bezierPoint (validates each call)',
+    'casteljau bezierPoint (validates each call), via the ESM import',
     measure(ours, 2_000_000),
+  );
+  add(
+    'bezierPoint (cubic, 2D)',
+    'casteljau bezierPoint (validates each call), bound to a const as in a bundle',
+    measure(local, 2_000_000),
   );
 }
 
@@ -400,16 +429,12 @@ for (const [label, P] of [
 // ------------------------------------------------------------------ table
 runAll();
 console.log(`node ${process.version}`);
-console.log('| question | contender | ns/call | ratio to the first row | note |');
+console.log(
+  '| question | contender | ns/call (median) | ratio to the first row (median per round) | note |',
+);
 console.log('|---|---|---|---|---|');
-let base = 0;
-let group = '';
 for (const r of rows) {
-  if (r.group !== group) {
-    group = r.group;
-    base = r.ns;
-  }
   console.log(
-    `| ${r.group} | ${r.name} | ${r.ns.toFixed(1)} | ${(r.ns / base).toFixed(2)} | ${r.note} |`,
+    `| ${r.group} | ${r.name} | ${r.ns.toFixed(1)} | ${r.ratio.toFixed(2)} | ${r.note} |`,
   );
 }
