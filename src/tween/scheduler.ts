@@ -184,8 +184,12 @@ function activeAfter(t: NormalizedTiming): number {
   return Math.max(Math.min(t.delay + t.activeDuration, t.endTime), 0);
 }
 
-/** A tween's rarely used state: its callbacks and its `finished` promise. */
+/** A tween's rarely used state: its callbacks, their event bits and its `finished` promise. */
 class TweenExtras {
+  /** The events with a callback (EV_* bits). */
+  listens = 0;
+  /** The events queued for this tick's callbacks. */
+  events = 0;
   onStart: TweenCallback | undefined = undefined;
   onUpdate: TweenCallback | undefined = undefined;
   onRepeat: TweenCallback | undefined = undefined;
@@ -220,11 +224,12 @@ export class Tween {
   _iteration = -1;
   /** @internal */ _started = false;
   /** @internal */ _inEffect = false;
-  /** @internal */ _events = 0;
-  /** @internal */ _listens = 0;
 
-  /** Callbacks and the `finished` promise, allocated by the first tween that needs them. */
-  private _x: TweenExtras | undefined = undefined;
+  /**
+   * @internal Callbacks, their event bits and the `finished` promise, allocated when one is
+   * set or read (a tween without any has no events to queue).
+   */
+  _x: TweenExtras | undefined = undefined;
 
   /** @internal Use `scheduler.play(effect)` or `scheduler.animate(…)`. */
   constructor(scheduler: Scheduler, effect: Effect, playbackRate: number) {
@@ -281,7 +286,8 @@ export class Tween {
     if (callback !== undefined && typeof callback !== 'function') {
       typeError('Tween', 'callback', 'a function or undefined', callback);
     }
-    this._listens = callback ? this._listens | bit : this._listens & ~bit;
+    const x = this._more();
+    x.listens = callback ? x.listens | bit : x.listens & ~bit;
     this.scheduler._unfast(this);
   }
 
@@ -470,8 +476,8 @@ export class Tween {
     this._pendingPlay = false;
     this._started = false;
     this._iteration = -1;
-    this._events = 0;
     const x = this._x;
+    if (x !== undefined) x.events = 0;
     if (x?.reject !== undefined) {
       const reject = x.reject;
       x.resolve = undefined;
@@ -1071,7 +1077,7 @@ export class Scheduler {
     data[o + F_A] = a;
     data[o + F_B] = b;
     data[o + F_ITERATION] = tween._iteration;
-    data[o + F_FLAGS] = 1 | (DIRECTION_CODE[t.direction] << 1) | (tween._listens << 3);
+    data[o + F_FLAGS] = 1 | (DIRECTION_CODE[t.direction] << 1) | ((tween._x?.listens ?? 0) << 3);
     this._easings[i] = t.easing;
     this._targets[i] = target;
     this._keys[i] = key;
@@ -1162,7 +1168,9 @@ export class Scheduler {
         leaves = true;
       }
     }
-    events &= tween._listens | EV_COMPLETE;
+    const x = tween._x;
+    if (x === undefined) return leaves; // no callback, no promise: nothing to queue
+    events &= x.listens | EV_COMPLETE;
     if (events !== 0) this._enqueue(tween, events);
     return leaves;
   }
@@ -1183,14 +1191,16 @@ export class Scheduler {
     this._flush();
   }
 
+  /** Queues events of a tween that has extras (only those have callbacks or a promise). */
   private _enqueue(tween: Tween, events: number): void {
-    if (tween._events === 0) {
+    const x = tween._x as TweenExtras;
+    if (x.events === 0) {
       const queue = this._queue;
       if (this._queued < queue.length) queue[this._queued] = tween;
       else queue.push(tween);
       this._queued++;
     }
-    tween._events |= events;
+    x.events |= events;
   }
 
   /** Runs the queued callbacks of the tick, then forgets the queue. */
@@ -1199,8 +1209,9 @@ export class Scheduler {
     for (let i = 0; i < this._queued; i++) {
       const tween = queue[i] as Tween;
       queue[i] = null;
-      const events = tween._events;
-      tween._events = 0;
+      const x = tween._x as TweenExtras;
+      const events = x.events;
+      x.events = 0;
       if (events !== 0) tween._dispatch(events);
     }
     this._queued = 0;
