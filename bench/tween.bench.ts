@@ -263,9 +263,10 @@ function measure(c: Contender, n: number): Result {
   c.setup(objects);
   const create = ((now() - c0) * 1e6) / n;
   let t = T0;
-  // Warm-up: at least 3·10^5 tween-frames (300 frames at N = 10^3, where 30 left the hot loop
-  // of some contenders, casteljau's included, still between a deopt and its re-optimisation).
-  const warmFrames = Math.max(30, Math.ceil(3e5 / n));
+  // Warm-up: at least 3·10^6 tween-frames (3000 frames at N = 10^3, where 30, and even 300,
+  // left the hot loop of some contenders, casteljau's included, between a deopt and its
+  // re-optimisation: the first N measured is the first time each contender runs).
+  const warmFrames = Math.max(30, Math.ceil(3e6 / n));
   for (let f = 0; f < warmFrames; f++) {
     t += DT;
     c.frame(t);
