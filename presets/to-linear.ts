@@ -168,7 +168,7 @@ export function shortestPolyline(
   // State s = node·w + (output − ⌈lo[node]⌉); prev[s] − 1 is the state it was first reached from.
   const w = Math.ceil(lo.reduce((m, l, j) => Math.max(m, (hi[j] as number) - l), 0)) + 2;
   const prev = new Int32Array(n * w);
-  const price = new Float64Array(n * w);
+  const price = new Uint8Array(n * w);
   // Unvisited states per node (a node with none is only swept through).
   const left = hi.map((h, j) => Math.floor(h) - Math.ceil(lo[j] as number) + 1);
   const at = (s: number): [number, number] => {
