@@ -56,8 +56,11 @@ export interface ArcLength<P extends Point> {
 /** Options of {@link arcLength}. */
 export interface ArcLengthOptions extends AccuracyOptions {}
 
-/** A build node: t, the speed's Taylor coefficients w₀…w₅ at t, then t(s)'s b₁…b₅. */
-const NODE = 12;
+/**
+ * A build node: t, the speed's Taylor coefficients w₀…w₅ at t, t(s)'s b₁…b₅, then |pₖ|/p₀ for
+ * k = 1…5 (P = |B′|²; see `reaches`).
+ */
+const NODE = 17;
 
 /**
  * The table under construction, one entry per interval (copied out at the end): start distance,
@@ -173,6 +176,12 @@ function node(t: number, nd: number[], o: number): void {
   const c22 = c2 * c2;
   const r2 = r * r;
   nd[o + 7] = r;
+  const ip = r * r;
+  nd[o + 12] = Math.abs(p1) * ip;
+  nd[o + 13] = Math.abs(p2) * ip;
+  nd[o + 14] = Math.abs(p3) * ip;
+  nd[o + 15] = Math.abs(p4) * ip;
+  nd[o + 16] = Math.abs(p5) * ip;
   nd[o + 8] = -c2 * r2;
   nd[o + 9] = (2 * c22 - c3) * r2 * r;
   nd[o + 10] = (5 * c2 * c3 - c4 - 5 * c22 * c2) * r2 * r2;
@@ -290,6 +299,21 @@ function hermiteMid(nd: number[], a: number, b: number, W: number): number {
   );
 }
 
+/** Radius, in units of the interval's dt, that the end nodes' Taylor data must reach. */
+const REACH = 1;
+
+/**
+ * Whether P = |B′|² has no zero (real or complex) within REACH·dt of the node at o: true when
+ * Σₖ₌₁ |pₖ|(REACH·dt)ᵏ < p₀ (then |P − p₀| < p₀ on that disc). The speed and inverse series
+ * converge there, so the Hermite rules built from them behave as their error terms say.
+ */
+function reaches(nd: number[], o: number, dt: number): boolean {
+  const r = REACH * Math.abs(dt);
+  return (
+    r * (nd[o + 12] + r * (nd[o + 13] + r * (nd[o + 14] + r * (nd[o + 15] + r * nd[o + 16])))) < 1
+  );
+}
+
 function horner(c: ArrayLike<number>, k: number, u: number): number {
   let p = c[k + K - 1];
   for (let j = K - 2; j >= 0; j--) p = c[k + j] + u * p;
@@ -369,11 +393,13 @@ function newtonRow(r: Refiner, s0: number, ds: number, t0: number, dt: number, f
  * returns the accepted length.
  */
 function refine(r: Refiner, a: number, b: number, W: number, s0: number, depth: number): number {
-  if (!(W > 0)) return 0;
   const nd = nodes;
   const ta = nd[a];
   const tb = nd[b];
   const dt = tb - ta;
+  // A parent whose Taylor data did not reach this far can hand down a meaningless length.
+  if (!(W > 0)) W = gl4(r.f, r.i, ta, tb);
+  if (!(W > 0)) return 0;
   const zeroA = nd[a + 1] * dt <= ZERO_SPEED * W;
   const zeroB = nd[b + 1] * dt <= ZERO_SPEED * W;
   const c = r.top;
@@ -400,7 +426,10 @@ function refine(r: Refiner, a: number, b: number, W: number, s0: number, depth: 
     B = hermiteLength(nd, c, b);
     // The halves' sum is about 4096× more accurate than W: |A + B − W| measures W's error.
     const lengthErr = Math.abs(A + B - W) / (r.relTol * W);
-    const invErr = Math.abs(A - B) / (2 * r.invTol);
+    // The check trusts the error to peak at the middle, as its O(W¹²) term says; where the
+    // interval outruns the end nodes' Taylor data (a complex zero of P near) it need not: split.
+    const reach = reaches(nd, a, dt) && reaches(nd, b, dt);
+    const invErr = reach ? Math.abs(A - B) / (2 * r.invTol) : Number.POSITIVE_INFINITY;
     if (lengthErr <= LOOSE) {
       if (invErr <= 1) {
         r.top = c;
@@ -461,9 +490,11 @@ function gl4(f: Flat, i: number, a: number, b: number): number {
  * two nodes the length is the two-point Hermite rule on the speed data (exact for degree 11)
  * and t(s) the two-point Hermite interpolant of degree 11 (`hermiteInverse`). An interval is
  * accepted when, at a new node where the inverse puts the middle distance, (1) the halves'
- * lengths add up to the whole to `accuracy`/2 relative and (2) the middle distance is within
- * `accuracy`/2 × (segment length) of half the whole (the inverse's error peaks there); within 64×
- * of both, the two halves are accepted unchecked (halving divides both errors by about 4096).
+ * lengths add up to the whole (within 64× of `accuracy`/2 relative: the halves are about 4096×
+ * better) and (2) the middle distance is within `accuracy`/4 × (segment length) of half the
+ * whole (the inverse's error peaks there), and (3) |B′|² has no complex zero within dt of either
+ * end (`reaches`: beyond that the error need not peak at the middle); within 64× on (2), the
+ * two halves are accepted unchecked (halving divides the error by about 4096).
  * No quadrature sums and no root finding: each node costs one square root. `pointAt` then costs
  * a bucket lookup, a degree-11 Horner step and one evaluation.
  * Intervals next to a zero speed (where the inverse has an infinite slope) get their lengths by
@@ -471,7 +502,8 @@ function gl4(f: Flat, i: number, a: number, b: number): number {
  * inside the interval, with a bisection fallback.
  *
  * Accuracy: along-path error |s(tAt(s)) − s| ≤ `accuracy` × length, relative (default 1e-8;
- * measured 1.5–3.3e-9 × length on the test cubics, 1.9e-10 on a 50-point road).
+ * measured ≤ 2.9e-9 × length on the test cubics, 7.5e-11 on a 50-point road, ≤ 6.5e-9 on 300
+ * random cubics and ≤ 1.3e-8 on 180 random quadratics and quartics).
  * Cost: 2–16 intervals per cubic segment at the default (see bench/bezier.md);
  * `accuracy: 1e-6` builds fewer for tables rebuilt every frame.
  * Throws TypeError/RangeError for a bad curve, path or accuracy.
@@ -498,7 +530,7 @@ export function arcLength<P extends Point>(
     let rough = 0;
     for (let k = 0; k + 1 < nb; k++) rough += pieceLength(f, i, NODE * k);
     r.i = i;
-    r.invTol = 0.5 * accuracy * rough;
+    r.invTol = 0.25 * accuracy * rough;
     r.top = NODE * nb;
     for (let k = 0; k + 1 < nb; k++) {
       total += refine(r, NODE * k, NODE * (k + 1), pieceLength(f, i, NODE * k), total, 0);

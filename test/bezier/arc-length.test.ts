@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { arcLength } from '../../src/bezier/arc-length';
 import type { Point, Point2 } from '../../src/bezier/types';
-import { collapsed, cusp, gentleS, hairpin, quarter, turn3d } from './curves';
+import { collapsed, cusp, gentleS, hairpin, quarter, rng, turn3d } from './curves';
 import { reference, toVecs } from './reference';
 
 const singles = { gentleS, hairpin, cusp, collapsed, quarter, turn3d } as const;
@@ -56,6 +56,40 @@ describe('arcLength on single cubics (default accuracy)', () => {
       }
     });
   }
+});
+
+describe('arcLength on random curves (default accuracy)', () => {
+  // Seeded control points in a 200-unit box: loops, near-cusps and sharp turns included.
+  const rnd = rng(4242);
+  const coord = () => Math.round((rnd() * 200 - 100) * 1000) / 1000;
+  const curves: Point[][] = [];
+  for (let k = 0; k < 16; k++) {
+    const n = k < 12 ? 4 : k < 14 ? 3 : 5;
+    const c: Point[] = [];
+    for (let j = 0; j < n; j++) {
+      c.push(k % 2 === 0 ? { x: coord(), y: coord() } : { x: coord(), y: coord(), z: coord() });
+    }
+    curves.push(c);
+  }
+
+  it('along-path error ≤ 1e-8·L (the documented default) on 16 seeded curves', () => {
+    for (const [k, c] of curves.entries()) {
+      const ref = reference(toVecs(c));
+      const table = arcLength(c);
+      within(table.length, ref.L, 1e-9 * ref.L, `curve ${k} length`);
+      let worst = 0;
+      for (let i = 0; i <= 300; i++) {
+        const u = i / 300;
+        worst = Math.max(worst, Math.abs(ref.s(table.tAt(u * table.length)) - u * ref.L));
+      }
+      within(worst, 0, 1e-8 * ref.L, `curve ${k} (${JSON.stringify(c)}) along-path error`);
+    }
+  });
+
+  it('a cusp is an interval boundary: tAt(sAt(t_cusp)) = t_cusp', () => {
+    const table = arcLength(cusp);
+    within(table.tAt(table.sAt(0.5)), 0.5, 1e-12, 'cusp parameter');
+  });
 });
 
 describe('arcLength contracts', () => {
