@@ -131,7 +131,8 @@ function minima(f: (t: number) => number, samples = 4096): number[] {
 
 /**
  * Reference arc length of one curve. The integration mesh is the `cells` uniform cells refined
- * geometrically (p ± 2⁻ᵏ, k = 1 … 52) towards both ends and every local minimum p of the speed:
+ * geometrically (p ± 2⁻ᵏ, k = 1 … 52) towards each end and local minimum p of the speed where the
+ * speed is at most a quarter of its mean:
  * a near-cusp bends over a width that no rule resolves from cells much wider than it, and if the
  * bend sits on a cell boundary, whole and halves agree on either side. On the graded mesh every
  * cell is at least as far from each minimum as it is wide.
@@ -140,9 +141,12 @@ export function reference(P: readonly Vec[], cells = 256): Reference {
   const [f1, f2] = unitScale(P);
   const Q = P.map((p) => p.map((v) => v * f1 * f2));
   const f = (t: number) => norm(refDerivative(Q, t));
+  const rough = gl16(f, 0, 1) || 1;
   const cuts = new Set<number>();
   for (let i = 0; i <= cells; i++) cuts.add(i / cells);
   for (const p of [0, 1, ...minima(f)]) {
+    // Only a dip towards zero hides a bend narrower than the rule's nodes.
+    if (!(f(p) <= 0.25 * rough)) continue;
     cuts.add(p);
     for (let k = 1, d = 0.5; k <= 52; k++, d /= 2) {
       if (p + d < 1) cuts.add(p + d);
@@ -151,7 +155,6 @@ export function reference(P: readonly Vec[], cells = 256): Reference {
   }
   const mesh = [...cuts].sort((a, b) => a - b);
   const S = new Float64Array(mesh.length);
-  const rough = gl16(f, 0, 1) || 1;
   const tol = 1e-16 * rough;
   for (let i = 0; i + 1 < mesh.length; i++) {
     S[i + 1] = S[i] + integrate(f, mesh[i], mesh[i + 1], tol);
