@@ -263,10 +263,11 @@ function measure(c: Contender, n: number): Result {
   c.setup(objects);
   const create = ((now() - c0) * 1e6) / n;
   let t = T0;
-  // Warm-up: at least 3·10^6 tween-frames (3000 frames at N = 10^3, where 30, and even 300,
-  // left the hot loop of some contenders, casteljau's included, between a deopt and its
-  // re-optimisation: the first N measured is the first time each contender runs).
-  const warmFrames = Math.max(30, Math.ceil(3e6 / n));
+  // Warm-up: 2·10^6 tween-frames (2000 frames at N = 10^3, where 30, and even 300, left the
+  // hot loop of some contenders, casteljau's included, between a deopt and its
+  // re-optimisation: the first N measured is the first time each contender runs). All the
+  // frames of a run stay inside the 100 s of the tweens (6000 frames).
+  const warmFrames = Math.max(30, Math.min(2000, Math.ceil(2e6 / n)));
   for (let f = 0; f < warmFrames; f++) {
     t += DT;
     c.frame(t);
