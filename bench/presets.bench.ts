@@ -64,6 +64,20 @@ function perCall(f: (x: number) => number): number {
   return times[3] ?? Number.NaN;
 }
 
+/** Median CPU ms (user + system) of one call of `body`: less sensitive to the shared machine. */
+function cpuPerRun(body: () => unknown, rounds = 7): number {
+  body();
+  const times: number[] = [];
+  for (let r = 0; r < rounds; r++) {
+    const t0 = process.cpuUsage();
+    body();
+    const t = process.cpuUsage(t0);
+    times.push((t.user + t.system) / 1000);
+  }
+  times.sort((a, b) => a - b);
+  return times[Math.floor(rounds / 2)] ?? Number.NaN;
+}
+
 /** Median ms of one call of `body`. */
 function perRun(body: () => unknown, rounds = 7): number {
   body();
@@ -205,9 +219,9 @@ function uniformPoints(f: (x: number) => number, accuracy: number): number {
 }
 
 console.log(
-  '\ntoLinear: points against uniform sampling at the same accuracy, ms per export (median of 7)',
+  '\ntoLinear: points against uniform sampling at the same accuracy; wall and CPU ms per export (medians of 7)',
 );
-console.log('easing        accuracy   points   uniform   ratio      ms');
+console.log('easing        accuracy   points   uniform   ratio      ms  cpu ms');
 for (const [name, f, accuracy] of [
   ['bounceOut', bounceOut, 0.001],
   ['elasticOut', elasticOut, 0.001],
@@ -227,7 +241,8 @@ for (const [name, f, accuracy] of [
   const points = text.split(',').length;
   const uniform = uniformPoints(f, accuracy);
   const ms = perRun(() => toLinear(f, { accuracy }));
+  const cpu = cpuPerRun(() => toLinear(f, { accuracy }));
   console.log(
-    `${name.padEnd(12)} ${String(accuracy).padStart(9)} ${String(points).padStart(8)} ${String(uniform).padStart(9)} ${(points / uniform).toFixed(3).padStart(7)} ${ms.toFixed(2).padStart(7)}`,
+    `${name.padEnd(12)} ${String(accuracy).padStart(9)} ${String(points).padStart(8)} ${String(uniform).padStart(9)} ${(points / uniform).toFixed(3).padStart(7)} ${ms.toFixed(2).padStart(7)} ${cpu.toFixed(2).padStart(7)}`,
   );
 }
