@@ -16,13 +16,14 @@ const MAX = Number.MAX_VALUE;
 //             ma, mb, mc (the mirrored curve x̃(s) = 1 − x(1 − s)); t0, x0, x0lo, p, q, ai, w
 //             (the flat inflection, see `inflection`; NaN when there is none);
 //   then CELLS cells of STRIDE numbers, cell k for x in [k/CELLS, (k + 1)/CELLS):
-//     X, g1, g2, g3, p1, p2, Xlo, t: a node t ≈ t(k/CELLS) with X + Xlo = x(t) (the low part
-//     from the mirrored curve when t > 1/2, so that it is accurate to ~1e-17 · (1 − X)), the
-//     Taylor coefficients p1 = x'(t), p2 = x''(t)/2 (and a = x'''/6), and the cubic Hermite
-//     interpolant of the inverse t(x) on [X, X_next]: t(x) ≈ t + w·(g1 + w·(g2 + w·g3)), w = x − X,
-//     matching t and dt/dx = 1/x' at both nodes (error ~1e-9 on ordinary curves).
-// A cell that cannot give a good guess (its end slope x' is 0, or it meets the flat-inflection
-// window) holds NaN coefficients, which sends its inputs to the safeguarded solve.
+//     X, g1..g5, p1, p2, Xlo, t: a node t ≈ t(k/CELLS) with X + Xlo = x(t) (the low part from
+//     the mirrored curve when t > 1/2, so that it is accurate to ~1e-17 · (1 − X)), the Taylor
+//     coefficients p1 = x'(t), p2 = x''(t)/2 (and a = x'''/6), and the quintic Hermite
+//     interpolant of the inverse on [X, X_next]: t(x) ≈ t + w·(g1 + w·(g2 + … + w·g5)),
+//     w = x − X, matching t, dt/dx = 1/x' and d²t/dx² = −x''/x'³ at both nodes (error ~1e-9 on
+//     ordinary curves).
+// A cell where x' nearly vanishes (a flat end or a flat inflection) has g1 = NaN, which sends
+// its inputs to the safeguarded solves.
 
 /** Number of x-uniform cells. */
 const CELLS = 32;
@@ -31,10 +32,11 @@ const STRIDE = 10;
 /** Offset of the first cell. */
 const HEAD = 15;
 /**
- * A Halley step h from t is accepted when its estimated error |C|·|h|³, C = (x''/2x')² − x'''/6x'
- * (the method's error constant; |C| ≤ (q² + |a·d|)/d² at the guess) is at most
- * 2^-54·t(1 − t) ≤ 2^-56: a few units of the last place of t, and relatively smaller towards
- * the ends, where a vanishing x' (x1 = 0 or x2 = 1) makes C large. NaN (a flat cell) fails.
+ * A Halley step h from t is accepted when |h| ≤ 2^-20·t(1 − t) (≤ 2^-22). Its error is about
+ * |C|·|h|³, C = (x''/2x')² − x'''/6x', i.e. ≤ |C|·2^-66 in the middle: below an ulp of t for
+ * |C| ≤ 2^13, which holds wherever x' ≥ 2^-9 (smaller slopes are marked in the table); towards
+ * the ends the factor t(1 − t) keeps the bound relative to the distance to a flat end, where C
+ * grows like 1/t². NaN (a marked cell) fails.
  */
 const ACCEPT = 2 ** -20;
 /** Within 2^-20 of an end the safeguarded solve (dominant-term start, mirrored near 1) is used. */
@@ -427,20 +429,21 @@ function solveInflection(T: readonly number[], x: number): number {
  * A CSS `cubic-bezier(x1, y1, x2, y2)` easing: y as a function of x on the cubic Bézier curve
  * P0 = (0, 0), P1 = (x1, y1), P2 = (x2, y2), P3 = (1, 1).
  *
- * Default (exact) solver. Construction only captures the control values; the first call inside
- * (0, 1) builds a per-curve table of 32 x-uniform cells, each with a node t ≈ t(k/32), the
- * Taylor coefficients of x(t) there (x(t_k) to ~1e-17 absolute near both ends, from the
- * mirrored curve above t = 1/2) and the cubic Hermite interpolant of the inverse t(x). A call
- * takes its cell's guess and one Halley step on the node's Taylor form, accepted when the step
- * is ≤ 2^-16·t(1 − t); otherwise (flat ends, a flat interior inflection, the last 2^-20 at either
- * end) a safeguarded Halley iteration that keeps a bracket, stops on the step in t (never on a
- * residual in x), runs on the mirrored curve above x = 1/2, starts from the dominant-term
- * balance near the ends, and uses a double-double residual around a flat inflection. y(t) is
- * evaluated in Bernstein form. Contract, measured against a correctly rounded reference
- * (test/easing/cubic-bezier.test.ts): max |error in y| ≤ 1e-14 for uniform x (measured 1.3e-15
- * over 10^6 pairs), ≤ 1e-12 within 2^-12 of the ends, ≤ 1e-11 on degenerate curves. Exactly 0
- * at x = 0 and 1 at x = 1; non-decreasing wherever the curve is (to within an ulp at ulp
- * spacing); NaN in gives NaN out; always finite for finite x.
+ * Default (exact) solver. Construction only validates and keeps [x1, y1, x2, y2]; the first
+ * call inside (0, 1) builds a per-curve table of 32 x-uniform cells, each with a node
+ * t ≈ t(k/32), the Taylor coefficients of x(t) there (x(t_k) to ~1e-17 absolute near both ends,
+ * from the mirrored curve above t = 1/2) and the quintic Hermite interpolant of the inverse
+ * t(x). A call takes its cell's guess and one Halley step on the node's Taylor form, accepted
+ * when the step is ≤ 2^-20·t(1 − t) (else a second step); otherwise (flat ends, a flat interior
+ * inflection, the last 2^-20 at either end) a safeguarded Halley iteration that keeps a
+ * bracket, stops on the step in t (never on a residual in x), runs on the mirrored curve above
+ * x = 1/2, starts from the dominant-term balance near the ends, and uses a double-double
+ * residual around a flat inflection. y(t) is evaluated in Bernstein form. Contract, measured
+ * against a correctly rounded reference (test/easing/cubic-bezier.test.ts): max |error in y|
+ * ≤ 1e-14 for uniform x (measured 4.8e-15 over 10^6 pairs), ≤ 1e-12 within 2^-12 of the ends
+ * (3.2e-14), ≤ 1e-11 on degenerate curves (3.3e-16). Exactly 0 at x = 0 and 1 at x = 1;
+ * non-decreasing wherever the curve is (to within an ulp at ulp spacing); NaN in gives NaN
+ * out; always finite for finite x; the value does not depend on earlier calls.
  *
  * Outside [0, 1] the easing continues along the end tangents with the engines' rule (Chromium
  * `InitGradients`): below 0 the slope is y1/x1 if x1 > 0, else y2/x2 if y1 = 0 and x2 > 0,
