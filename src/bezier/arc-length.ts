@@ -58,9 +58,9 @@ export interface ArcLengthOptions extends AccuracyOptions {}
 
 /**
  * A build node: t, the speed's Taylor coefficients w₀…w₅ at t, t(s)'s b₁…b₅, then |pₖ|/p₀ for
- * k = 1…5 (P = |B′|²; see `reaches`).
+ * k = 1…5 and Σₖ₌₆|pₖ|/p₀ (P = |B′|²; see `reaches`).
  */
-const NODE = 17;
+const NODE = 18;
 
 /**
  * The table under construction, one entry per interval (copied out at the end): start distance,
@@ -81,7 +81,7 @@ interface Rows {
 let pow = /*#__PURE__*/ zeros(18);
 /** Degree of `pow`. */
 let powDeg = 0;
-const q = /*#__PURE__*/ zeros(18);
+let q = /*#__PURE__*/ zeros(24);
 
 /** Loads segment i's hodograph into `pow`: eₖ = C(m, k)·ΔᵏQ₀ from its Bernstein points Qⱼ. */
 function loadSegment(f: Flat, i: number): void {
@@ -122,6 +122,8 @@ function node(t: number, nd: number[], o: number): void {
   let p3: number;
   let p4: number;
   let p5 = 0;
+  /** Σₖ₌₆ |pₖ| (degree 4 and up). */
+  let tail = 0;
   const e = pow;
   if (powDeg === 2) {
     // Cubic: B′(t + h) = B′(t) + B″(t)·h + e₂h², so P is a quartic in h.
@@ -138,11 +140,11 @@ function node(t: number, nd: number[], o: number): void {
     p4 = e[6] * e[6] + e[7] * e[7] + e[8] * e[8];
   } else {
     const m = powDeg;
-    const top = Math.min(m, 5);
+    if (q.length < 3 * (m + 6)) q = zeros(3 * (m + 6));
     for (let j = 0; j < 3 * (m + 1); j++) q[j] = e[j];
-    for (let j = 3 * (m + 1); j < 18; j++) q[j] = 0;
+    for (let j = 3 * (m + 1); j < q.length; j++) q[j] = 0;
     // Taylor shift to t by repeated synthetic division; q[k] is final after pass k.
-    for (let k = 0; k <= top; k++) {
+    for (let k = 0; k < m; k++) {
       for (let j = m - 1; j >= k; j--) {
         for (let c = 0; c < 3; c++) q[3 * j + c] += t * q[3 * j + 3 + c];
       }
@@ -153,6 +155,11 @@ function node(t: number, nd: number[], o: number): void {
     p3 = 2 * (dot(0, 3) + dot(1, 2));
     p4 = 2 * (dot(0, 4) + dot(1, 3)) + dot(2, 2);
     p5 = 2 * (dot(0, 5) + dot(1, 4) + dot(2, 3));
+    for (let k = 6; k <= 2 * m; k++) {
+      let p = 0;
+      for (let i = Math.max(0, k - m); i <= Math.min(k, m); i++) p += dot(i, k - i);
+      tail += Math.abs(p);
+    }
   }
   const w0 = Math.sqrt(p0);
   const r = 1 / w0;
@@ -182,6 +189,7 @@ function node(t: number, nd: number[], o: number): void {
   nd[o + 14] = Math.abs(p3) * ip;
   nd[o + 15] = Math.abs(p4) * ip;
   nd[o + 16] = Math.abs(p5) * ip;
+  nd[o + 17] = tail * ip;
   nd[o + 8] = -c2 * r2;
   nd[o + 9] = (2 * c22 - c3) * r2 * r;
   nd[o + 10] = (5 * c2 * c3 - c4 - 5 * c22 * c2) * r2 * r2;
@@ -304,13 +312,17 @@ const REACH = 1;
 
 /**
  * Whether P = |B′|² has no zero (real or complex) within REACH·dt of the node at o: true when
- * Σₖ₌₁ |pₖ|(REACH·dt)ᵏ < p₀ (then |P − p₀| < p₀ on that disc). The speed and inverse series
+ * Σₖ₌₁ |pₖ|(REACH·dt)ᵏ < p₀ (then |P − p₀| < p₀ on that disc; the terms from k = 6 on are
+ * bounded by their sum times (REACH·dt)⁶, as REACH·dt ≤ 1). The speed and inverse series
  * converge there, so the Hermite rules built from them behave as their error terms say.
  */
 function reaches(nd: number[], o: number, dt: number): boolean {
   const r = REACH * Math.abs(dt);
+  const r2 = r * r;
   return (
-    r * (nd[o + 12] + r * (nd[o + 13] + r * (nd[o + 14] + r * (nd[o + 15] + r * nd[o + 16])))) < 1
+    r * (nd[o + 12] + r * (nd[o + 13] + r * (nd[o + 14] + r * (nd[o + 15] + r * nd[o + 16])))) +
+      r2 * r2 * r2 * nd[o + 17] <
+    1
   );
 }
 
@@ -491,7 +503,7 @@ function gl4(f: Flat, i: number, a: number, b: number): number {
  * and t(s) the two-point Hermite interpolant of degree 11 (`hermiteInverse`). An interval is
  * accepted when, at a new node where the inverse puts the middle distance, (1) the halves'
  * lengths add up to the whole (within 64× of `accuracy`/2 relative: the halves are about 4096×
- * better) and (2) the middle distance is within `accuracy`/4 × (segment length) of half the
+ * better) and (2) the middle distance is within `accuracy`/2 × (segment length) of half the
  * whole (the inverse's error peaks there), and (3) |B′|² has no complex zero within dt of either
  * end (`reaches`: beyond that the error need not peak at the middle); within 64× on (2), the
  * two halves are accepted unchecked (halving divides the error by about 4096).
@@ -502,8 +514,8 @@ function gl4(f: Flat, i: number, a: number, b: number): number {
  * inside the interval, with a bisection fallback.
  *
  * Accuracy: along-path error |s(tAt(s)) − s| ≤ `accuracy` × length, relative (default 1e-8;
- * measured ≤ 2.9e-9 × length on the test cubics, 7.5e-11 on a 50-point road, ≤ 6.5e-9 on 300
- * random cubics and ≤ 1.3e-8 on 180 random quadratics and quartics).
+ * measured ≤ 2.9e-9 × length on the test cubics, 1.3e-10 on a 50-point road, ≤ 5.8e-9 on 300
+ * random cubics and 370 random quadratics, quartics and quintics).
  * Cost: 2–16 intervals per cubic segment at the default (see bench/bezier.md);
  * `accuracy: 1e-6` builds fewer for tables rebuilt every frame.
  * Throws TypeError/RangeError for a bad curve, path or accuracy.
@@ -526,11 +538,12 @@ export function arcLength<P extends Point>(
     if (nodes.length < NODE * (nb + MAX_DEPTH + 2)) nodes = zeros(NODE * (nb + MAX_DEPTH + 2));
     const nd = nodes;
     for (let k = 0; k < nb; k++) node(brk[k], nd, NODE * k);
-    // A rough segment length for the inverse tolerance.
+    // A rough segment length for the inverse tolerance (Gauss–Legendre: the Hermite rule over a
+    // whole piece can be far off where the Taylor data do not reach across it).
     let rough = 0;
-    for (let k = 0; k + 1 < nb; k++) rough += pieceLength(f, i, NODE * k);
+    for (let k = 0; k + 1 < nb; k++) rough += gl4(f, i, brk[k], brk[k + 1]);
     r.i = i;
-    r.invTol = 0.25 * accuracy * rough;
+    r.invTol = 0.5 * accuracy * rough;
     r.top = NODE * nb;
     for (let k = 0; k + 1 < nb; k++) {
       total += refine(r, NODE * k, NODE * (k + 1), pieceLength(f, i, NODE * k), total, 0);

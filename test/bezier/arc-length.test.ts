@@ -86,6 +86,37 @@ describe('arcLength on random curves (default accuracy)', () => {
     }
   });
 
+  it('quartics whose speed series do not reach across the segment stay within 1e-8·L', () => {
+    // Found by a wider random sweep: near-zero speeds close to the segment (complex zeros of
+    // |B′|²) once spoiled the rough length behind the tolerance and fooled the middle check.
+    const quartics: Point2[][] = [
+      [
+        { x: -23.038, y: -5.128 },
+        { x: 21.153, y: -73.705 },
+        { x: 42.398, y: -15.85 },
+        { x: 17.095, y: -88.306 },
+        { x: 33.401, y: -30.559 },
+      ],
+      [
+        { x: -35.418, y: -76.381 },
+        { x: 61.374, y: -90.214 },
+        { x: -32.319, y: 20.281 },
+        { x: 61.65, y: -51.367 },
+        { x: 71.777, y: -42.027 },
+      ],
+    ];
+    for (const [k, q] of quartics.entries()) {
+      const ref = reference(toVecs(q));
+      const table = arcLength(q);
+      let worst = 0;
+      for (let i = 0; i <= 1000; i++) {
+        const u = i / 1000;
+        worst = Math.max(worst, Math.abs(ref.s(table.tAt(u * table.length)) - u * ref.L));
+      }
+      within(worst, 0, 1e-8 * ref.L, `quartic ${k} along-path error`);
+    }
+  });
+
   it('a cusp is an interval boundary: tAt(sAt(t_cusp)) = t_cusp', () => {
     const table = arcLength(cusp);
     within(table.tAt(table.sAt(0.5)), 0.5, 1e-12, 'cusp parameter');
