@@ -4,7 +4,6 @@
 // CSS export (the best cubic-bezier() within 0.01 when there is one, and the linear() within
 // 0.001 with its point count against uniform sampling at the same accuracy).
 // Run: node --import tsx scripts/gallery.mjs        (deterministic; the output is committed)
-import { execFileSync } from 'node:child_process';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { presetCatalog } from '../presets/catalog.ts';
 import { fitCubicBezier } from '../presets/fit-cubic-bezier.ts';
@@ -74,7 +73,7 @@ function uniformCount(f, accuracy) {
 mkdirSync(`${root}docs/gallery`, { recursive: true });
 const byName = new Map(presetCatalog.map((e) => [e.name, e]));
 const rows = ['| plot | preset | formula | CSS export |', '| --- | --- | --- | --- |'];
-let greedyTotal = 0;
+let linearTotal = 0;
 let uniformTotal = 0;
 const ratios = [];
 for (const entry of presetCatalog) {
@@ -83,7 +82,7 @@ for (const entry of presetCatalog) {
   const linear = toLinear(entry.easing, { accuracy: 0.001 });
   const points = linear ? linear.split(',').length : 0;
   const uniform = uniformCount(entry.easing, 0.001);
-  greedyTotal += points;
+  linearTotal += points;
   uniformTotal += uniform;
   ratios.push([points / uniform, entry.name]);
   const fit =
@@ -109,7 +108,7 @@ ratios.sort((a, b) => a[0] - b[0]);
 const median = ratios[Math.floor(ratios.length / 2)];
 rows.push(
   '',
-  `Over the ${presetCatalog.length} presets, \`toLinear\` at accuracy 0.001 needs ${greedyTotal} points in all; uniform sampling at the same accuracy needs ${uniformTotal} (the circ family's vertical tangents alone need thousands). Per preset, the ratio greedy/uniform has median ${median[0].toFixed(2)} and ranges from ${ratios[0][0].toFixed(3)} (\`${ratios[0][1]}\`) to ${ratios[ratios.length - 1][0].toFixed(2)} (\`${ratios[ratios.length - 1][1]}\`).`,
+  `Over the ${presetCatalog.length} presets, \`toLinear\` at accuracy 0.001 needs ${linearTotal} points in all; uniform sampling at the same accuracy needs ${uniformTotal} (the circ family's vertical tangents alone need thousands). Per preset, the ratio \`toLinear\`/uniform has median ${median[0].toFixed(2)} and ranges from ${ratios[0][0].toFixed(3)} (\`${ratios[0][1]}\`) to ${ratios[ratios.length - 1][0].toFixed(2)} (\`${ratios[ratios.length - 1][1]}\`).`,
 );
 
 const doc = `${root}docs/presets.md`;
@@ -120,9 +119,4 @@ const a = text.indexOf(start);
 const b = text.indexOf(end);
 if (a < 0 || b < a) throw new Error(`gallery: markers missing in ${doc}`);
 writeFileSync(doc, `${text.slice(0, a + start.length)}\n${rows.join('\n')}\n${text.slice(b)}`);
-// The table is then laid out the way `npm run lint` (biome) expects.
-execFileSync('npx', ['biome', 'check', '--write', 'docs/presets.md'], {
-  cwd: root,
-  stdio: 'inherit',
-});
 console.log(`gallery: ${presetCatalog.length} plots in docs/gallery/, table in docs/presets.md`);
