@@ -31,9 +31,9 @@ const budgets = [
     'cubicBezier alone',
     "import { cubicBezier } from 'casteljau/easing'; export { cubicBezier };",
     1000,
-    3350,
+    2965,
   ],
-  ['casteljau/easing (all)', "export * from 'casteljau/easing';", 3500, 10800],
+  ['casteljau/easing (all)', "export * from 'casteljau/easing';", 3500, 9650],
   [
     'one preset (cubicOut)',
     "import { cubicOut } from 'casteljau/presets'; export { cubicOut };",
