@@ -144,9 +144,15 @@ const F_ACTIVE_DURATION = 7;
 const F_A = 8;
 const F_B = 9;
 const F_ITERATION = 10;
-/** 0: full path next time; else 1 | direction << 1 | listened events << 3. */
+/** 0: full path next time; else 1 | direction << 1 | listened events << 3 | PLAIN. */
 const F_FLAGS = 11;
 const STRIDE = 12;
+/**
+ * Row flag: an inline property, direction `normal`, iterationStart 0. Its sample in the first
+ * iteration needs neither the floor, the direction nor the iteration start (+ 0 is exact).
+ * Above the event bits, so `events &= flags >> 3` is unchanged.
+ */
+const PLAIN = 1 << 8;
 
 const DIRECTION_CODE = { normal: 0, reverse: 1, alternate: 2, 'alternate-reverse': 3 } as const;
 
@@ -957,6 +963,27 @@ export class Scheduler {
     for (let i = 0; i < this._count; i++) {
       const o = i * STRIDE;
       const flags = data[o + F_FLAGS] as number;
+      if ((flags & PLAIN) !== 0 && data[o + F_ITERATION] === 0) {
+        // The general body below with iterationStart 0, direction normal and iteration 0.
+        const rate = data[o + F_RATE] as number;
+        const local = (time - (data[o + F_START] as number)) * rate;
+        const activeTime = local - (data[o + F_DELAY] as number);
+        const lo = data[o + F_LO] as number;
+        if (
+          (local > lo || (local === lo && rate > 0)) &&
+          local < (data[o + F_HI] as number) &&
+          activeTime < (data[o + F_ACTIVE_DURATION] as number)
+        ) {
+          const overall = activeTime / (data[o + F_DURATION] as number);
+          if (overall < 1) {
+            const progress = (easings[i] as BeforeFlagEasing)(overall, false);
+            (targets[i] as Record<string, unknown>)[keys[i] as string] =
+              (data[o + F_A] as number) * (1 - progress) + (data[o + F_B] as number) * progress;
+            if (((flags >> 3) & EV_UPDATE) !== 0) this._enqueue(active[i] as Tween, EV_UPDATE);
+            continue;
+          }
+        }
+      }
       if (flags !== 0) {
         const local = (time - (data[o + F_START] as number)) * (data[o + F_RATE] as number);
         // web-animations-1 §4.8–§4.10 in the active phase, spec rules (equal to computeTiming).
@@ -1077,7 +1104,12 @@ export class Scheduler {
     data[o + F_A] = a;
     data[o + F_B] = b;
     data[o + F_ITERATION] = tween._iteration;
-    data[o + F_FLAGS] = 1 | (DIRECTION_CODE[t.direction] << 1) | ((tween._x?.listens ?? 0) << 3);
+    const plain = target !== null && t.direction === 'normal' && t.iterationStart === 0;
+    data[o + F_FLAGS] =
+      1 |
+      (DIRECTION_CODE[t.direction] << 1) |
+      ((tween._x?.listens ?? 0) << 3) |
+      (plain ? PLAIN : 0);
     this._easings[i] = t.easing;
     this._targets[i] = target;
     this._keys[i] = key;

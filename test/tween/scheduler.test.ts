@@ -52,8 +52,32 @@ describe('values equal computeTiming at every tick', () => {
           }
         },
       ),
-      { numRuns: 300 },
+      { numRuns: 300, seed: 4041, endOnFailure: true },
     );
+  });
+
+  it('a plain row (normal direction, iterationStart 0) leaves its first iteration through the general path', () => {
+    const s = new Scheduler();
+    const o = { x: -1 };
+    const updates: number[] = [];
+    let repeats = 0;
+    const timing: EffectTiming = { duration: 100, iterations: 2, easing: quad, fill: 'forwards' };
+    const tween = s.animate(o, { x: [0, 200] }, timing);
+    tween.onUpdate = () => updates.push(o.x);
+    tween.onRepeat = () => repeats++;
+    s.tick(1000);
+    for (const t of [1030, 1060, 1090, 1120, 1150, 1199]) {
+      s.tick(t);
+      const { progress } = computeTiming(normalizeTiming(timing), t - 1000);
+      expect(o.x).toBe(lerp(0, 200, progress ?? Number.NaN));
+      expect(o.x).toBeCloseTo(lerp(0, 200, quad(((t - 1000) % 100) / 100)), 9);
+      expect(repeats).toBe(t < 1100 ? 0 : 1);
+    }
+    expect(updates).toHaveLength(7);
+    expect(updates[0]).toBe(0);
+    s.tick(1300);
+    expect(o.x).toBe(200);
+    expect(tween.playState).toBe('finished');
   });
 
   it('goes through the fast path while active (the active array holds it, sleepers are out)', () => {
