@@ -144,15 +144,17 @@ const F_ACTIVE_DURATION = 7;
 const F_A = 8;
 const F_B = 9;
 const F_ITERATION = 10;
-/** 0: full path next time; else 1 | direction << 1 | listened events << 3 | PLAIN. */
+/** 0: full path next time; else 1 | direction << 1 | listened events << 3 | PLAIN_ROW | PLAIN. */
 const F_FLAGS = 11;
 const STRIDE = 12;
 /**
- * Row flag: an inline property, direction `normal`, iterationStart 0. Its sample in the first
- * iteration needs neither the floor, the direction nor the iteration start (+ 0 is exact).
+ * Row flag of a plain row: an inline property, direction `normal`, iterationStart 0,
+ * iterations ≥ 1 and the before-active boundary equal to the delay (delay ≥ 0, endTime ≥ delay).
  * Above the event bits, so `events &= flags >> 3` is unchanged.
  */
-const PLAIN = 1 << 8;
+const PLAIN_ROW = 1 << 8;
+/** A plain row whose last sampled iteration is 0: its sample takes the plain path. */
+const PLAIN = 1 << 9;
 
 const DIRECTION_CODE = { normal: 0, reverse: 1, alternate: 2, 'alternate-reverse': 3 } as const;
 
@@ -963,18 +965,19 @@ export class Scheduler {
     for (let i = 0; i < this._count; i++) {
       const o = i * STRIDE;
       const flags = data[o + F_FLAGS] as number;
-      if ((flags & PLAIN) !== 0 && data[o + F_ITERATION] === 0) {
-        // The general body below with iterationStart 0, direction normal and iteration 0.
+      if ((flags & PLAIN) !== 0) {
+        // The general body below in iteration 0 of a plain row. lo = delay, and local > delay
+        // iff local − delay > 0 (an exact sign), local = delay iff it is 0. overall < 1 implies
+        // activeTime < duration ≤ activeDuration (iterations ≥ 1, rounding is monotonic) and
+        // floor(overall) = 0 = the stored iteration; `+ 0` is the iteration start.
         const rate = data[o + F_RATE] as number;
         const local = (time - (data[o + F_START] as number)) * rate;
         const activeTime = local - (data[o + F_DELAY] as number);
-        const lo = data[o + F_LO] as number;
         if (
-          (local > lo || (local === lo && rate > 0)) &&
-          local < (data[o + F_HI] as number) &&
-          activeTime < (data[o + F_ACTIVE_DURATION] as number)
+          (activeTime > 0 || (activeTime === 0 && rate > 0)) &&
+          local < (data[o + F_HI] as number)
         ) {
-          const overall = activeTime / (data[o + F_DURATION] as number);
+          const overall = activeTime / (data[o + F_DURATION] as number) + 0;
           if (overall < 1) {
             const progress = (easings[i] as BeforeFlagEasing)(overall, false);
             (targets[i] as Record<string, unknown>)[keys[i] as string] =
@@ -1008,6 +1011,9 @@ export class Scheduler {
           let events = EV_UPDATE;
           if (iteration !== data[o + F_ITERATION]) {
             data[o + F_ITERATION] = iteration;
+            if ((flags & PLAIN_ROW) !== 0) {
+              data[o + F_FLAGS] = iteration === 0 ? flags | PLAIN : flags & ~PLAIN;
+            }
             events = this._newIteration(active[i] as Tween, iteration);
           }
           if (target !== null && events !== FIRST) {
@@ -1104,12 +1110,17 @@ export class Scheduler {
     data[o + F_A] = a;
     data[o + F_B] = b;
     data[o + F_ITERATION] = tween._iteration;
-    const plain = target !== null && t.direction === 'normal' && t.iterationStart === 0;
+    const plain =
+      target !== null &&
+      t.direction === 'normal' &&
+      t.iterationStart === 0 &&
+      t.iterations >= 1 &&
+      beforeActive(t) === t.delay;
     data[o + F_FLAGS] =
       1 |
       (DIRECTION_CODE[t.direction] << 1) |
       ((tween._x?.listens ?? 0) << 3) |
-      (plain ? PLAIN : 0);
+      (plain ? PLAIN_ROW | (tween._iteration === 0 ? PLAIN : 0) : 0);
     this._easings[i] = t.easing;
     this._targets[i] = target;
     this._keys[i] = key;
