@@ -307,17 +307,95 @@ function hermiteMid(nd: number[], a: number, b: number, W: number): number {
   );
 }
 
-/** Radius, in units of the interval's dt, that the end nodes' Taylor data must reach. */
-const REACH = 1;
+/**
+ * Distance, in units of an interval's dt, that every complex zero of P = |B′|² must keep from the
+ * interval: beyond the nearest zero the speed's and the inverse's series diverge, and within a
+ * few dt of one the Hermite rules' error need not peak at the middle, where it is checked.
+ */
+const REACH = 1.5;
+
+/** The zeros of g = x′ + iy′ on the current (2D, degree ≤ 3) segment (see `loadRoots`). */
+const rootRe = /*#__PURE__*/ zeros(2);
+const rootIm = /*#__PURE__*/ zeros(2);
+/** How many; −1: not known (3D or above degree 3), use the coefficient bound `cauchyReaches`. */
+let rootCount = 0;
+/** Allowance for rounding in the roots (a double root's are only good to about √ε). */
+const ROOT_SLACK = 1e-7;
 
 /**
- * Whether P = |B′|² has no zero (real or complex) within REACH·dt of the node at o: true when
- * Σₖ₌₁ |pₖ|(REACH·dt)ᵏ < p₀ (then |P − p₀| < p₀ on that disc; the terms from k = 6 on are
- * bounded by their sum times (REACH·dt)⁶, as REACH·dt ≤ 1). The speed and inverse series
- * converge there, so the Hermite rules built from them behave as their error terms say.
+ * Finds the zeros of P = |B′|² for the loaded segment, when it is 2D and at most cubic. There
+ * P = g·ḡ with g = x′ + iy′ (complex coefficients, degree m ≤ 2), so the zeros of P are those of
+ * g and their conjugates, at the same distance from any real t: g's are in closed form. A leading
+ * coefficient below 1e-13 of the largest is dropped (its zero lies far outside [0, 1]).
  */
-function reaches(nd: number[], o: number, dt: number): boolean {
-  const r = REACH * Math.abs(dt);
+function loadRoots(dim: 2 | 3): void {
+  let n = powDeg;
+  rootCount = -1;
+  if (dim === 3 || n > 2) return;
+  const e = pow;
+  let big = 0;
+  for (let k = 0; k <= n; k++)
+    big = Math.max(big, e[3 * k] * e[3 * k] + e[3 * k + 1] * e[3 * k + 1]);
+  while (n > 0 && e[3 * n] * e[3 * n] + e[3 * n + 1] * e[3 * n + 1] <= 1e-26 * big) n--;
+  rootCount = n;
+  if (n === 0) return;
+  // Monic: a + bz (+ z²) after dividing by the leading coefficient l.
+  const lr = e[3 * n];
+  const li = e[3 * n + 1];
+  const ld = 1 / (lr * lr + li * li);
+  const ar = (e[0] * lr + e[1] * li) * ld;
+  const ai = (e[1] * lr - e[0] * li) * ld;
+  if (n === 1) {
+    rootRe[0] = -ar;
+    rootIm[0] = -ai;
+    return;
+  }
+  const br = (e[3] * lr + e[4] * li) * ld;
+  const bi = (e[4] * lr - e[3] * li) * ld;
+  // q = −(b + √(b² − 4a))/2, the square root's sign chosen against cancellation; zeros q and a/q.
+  const dr = br * br - bi * bi - 4 * ar;
+  const di = 2 * br * bi - 4 * ai;
+  const mod = Math.sqrt(dr * dr + di * di);
+  let sr = Math.sqrt(0.5 * (mod + dr));
+  let si = Math.sqrt(0.5 * (mod - dr));
+  if (di < 0) si = -si;
+  if (sr * br + si * bi < 0) {
+    sr = -sr;
+    si = -si;
+  }
+  const qr = -0.5 * (br + sr);
+  const qi = -0.5 * (bi + si);
+  const qd = qr * qr + qi * qi;
+  rootRe[0] = qr;
+  rootIm[0] = qi;
+  rootRe[1] = qd > 0 ? (ar * qr + ai * qi) / qd : 0;
+  rootIm[1] = qd > 0 ? (ai * qr - ar * qi) / qd : 0;
+}
+
+/**
+ * Whether every zero of P is known and keeps more than REACH·dt from [ta, tb] (see `loadRoots`).
+ * Then the speed and inverse series at both ends converge across the interval, and the Hermite
+ * rules built from them behave as their O(dt¹²) error terms say.
+ */
+function reaches(ta: number, tb: number): boolean {
+  if (rootCount < 0) return false;
+  const lim = REACH * (tb - ta) + ROOT_SLACK;
+  for (let j = 0; j < rootCount; j++) {
+    const x = rootRe[j];
+    const dx = x < ta ? ta - x : x > tb ? x - tb : 0;
+    if (dx * dx + rootIm[j] * rootIm[j] <= lim * lim) return false;
+  }
+  return true;
+}
+
+/**
+ * Whether P = |B′|² has no zero (real or complex) within dt of the node at o, where its zeros are
+ * not known: true when Σₖ₌₁ |pₖ|dtᵏ < p₀ (then |P − p₀| < p₀ on that disc; the terms from k = 6
+ * on are bounded by their sum times dt⁶, as dt ≤ 1). A Cauchy bound: it can understate the
+ * distance to the nearest zero several times over (hence the exact `reaches` where it can).
+ */
+function cauchyReaches(nd: number[], o: number, dt: number): boolean {
+  const r = Math.abs(dt);
   const r2 = r * r;
   return (
     r * (nd[o + 12] + r * (nd[o + 13] + r * (nd[o + 14] + r * (nd[o + 15] + r * nd[o + 16])))) +
@@ -373,14 +451,16 @@ interface Refiner {
 function row(r: Refiner, s0: number, ds: number, t0: number, dt: number, flag: number): number {
   const n = r.n;
   if (n === rows.starts.length) {
-    const more = makeRows(n);
-    rows.starts.push(...more.starts);
-    rows.inv.push(...more.inv);
-    rows.t0.push(...more.t0);
-    rows.dt.push(...more.dt);
-    rows.seg.push(...more.seg);
-    rows.flag.push(...more.flag);
-    rows.coef.push(...more.coef);
+    // Double every column (a loop: spreading a long array overflows the call stack).
+    for (let k = 0; k < n; k++) {
+      rows.starts.push(0);
+      rows.inv.push(0);
+      rows.t0.push(0);
+      rows.dt.push(0);
+      rows.seg.push(0);
+      rows.flag.push(0);
+    }
+    for (let k = 0; k < K * n; k++) rows.coef.push(0);
   }
   rows.starts[n] = s0;
   rows.inv[n] = 1 / ds;
@@ -440,7 +520,7 @@ function refine(r: Refiner, a: number, b: number, W: number, s0: number, depth: 
     const lengthErr = Math.abs(A + B - W) / (r.relTol * W);
     // The check trusts the error to peak at the middle, as its O(W¹²) term says; where the
     // interval outruns the end nodes' Taylor data (a complex zero of P near) it need not: split.
-    const reach = reaches(nd, a, dt) && reaches(nd, b, dt);
+    const reach = reaches(ta, tb) || (cauchyReaches(nd, a, dt) && cauchyReaches(nd, b, dt));
     const invErr = reach ? Math.abs(A - B) / (2 * r.invTol) : Number.POSITIVE_INFINITY;
     if (lengthErr <= LOOSE) {
       if (invErr <= 1) {
@@ -504,18 +584,22 @@ function gl4(f: Flat, i: number, a: number, b: number): number {
  * accepted when, at a new node where the inverse puts the middle distance, (1) the halves'
  * lengths add up to the whole (within 64× of `accuracy`/2 relative: the halves are about 4096×
  * better) and (2) the middle distance is within `accuracy`/2 × (segment length) of half the
- * whole (the inverse's error peaks there), and (3) |B′|² has no complex zero within dt of either
- * end (`reaches`: beyond that the error need not peak at the middle); within 64× on (2), the
- * two halves are accepted unchecked (halving divides the error by about 4096).
- * No quadrature sums and no root finding: each node costs one square root. `pointAt` then costs
+ * whole (the inverse's error peaks there), and (3) no complex zero of |B′|² comes near the
+ * interval (beyond it the series diverge; near it the error need not peak at the middle): on a
+ * 2D curve of degree ≤ 3 the zeros are found once per segment in closed form and must keep
+ * 1.5·dt from the interval (`reaches`), elsewhere a coefficient bound must rule out any within
+ * dt of either end (`cauchyReaches`, which passes less often); within 64× on (2), the two halves
+ * are accepted unchecked (halving divides the error by about 4096).
+ * No quadrature sums and no iterative root finding: each node costs one square root. `pointAt` then costs
  * a bucket lookup, a degree-11 Horner step and one evaluation.
  * Intervals next to a zero speed (where the inverse has an infinite slope) get their lengths by
  * 4-point Gauss–Legendre and are marked, and there `tAt` runs Newton's method on s(t) kept
  * inside the interval, with a bisection fallback.
  *
  * Accuracy: along-path error |s(tAt(s)) − s| ≤ `accuracy` × length, relative (default 1e-8;
- * measured ≤ 2.9e-9 × length on the test cubics, 1.3e-10 on a 50-point road, ≤ 5.8e-9 on 300
- * random cubics and 370 random quadratics, quartics and quintics).
+ * measured ≤ 3.3e-9 × length on the test cubics, 1.3e-10 on a 50-point road, ≤ 6.9e-9 on 8000
+ * random 2D and 3D curves of degree 2–5 with near-cusps and collapsed handles, but for a few
+ * collapsed handles at up to 1.2e-8, as before the exact test).
  * Cost: 2–16 intervals per cubic segment at the default (see bench/bezier.md);
  * `accuracy: 1e-6` builds fewer for tables rebuilt every frame.
  * Throws TypeError/RangeError for a bad curve, path or accuracy.
@@ -534,6 +618,7 @@ export function arcLength<P extends Point>(
     segS[i] = total;
     segFirst[i] = r.n;
     loadSegment(f, i);
+    loadRoots(f.dim);
     const nb = pieces(f, i);
     if (nodes.length < NODE * (nb + MAX_DEPTH + 2)) nodes = zeros(NODE * (nb + MAX_DEPTH + 2));
     const nd = nodes;

@@ -4,6 +4,18 @@ import type { Point, Point2 } from '../../src/bezier/types';
 import { collapsed, cusp, gentleS, hairpin, quarter, rng, turn3d } from './curves';
 import { reference, toVecs } from './reference';
 
+/** Worst |s(tAt(uL)) − uL| / L over 1001 uniform u, against the high-precision reference. */
+function alongError(c: Point[]): number {
+  const ref = reference(toVecs(c));
+  const table = arcLength(c);
+  let worst = 0;
+  for (let i = 0; i <= 1000; i++) {
+    const u = i / 1000;
+    worst = Math.max(worst, Math.abs(ref.s(table.tAt(u * table.length)) - u * ref.L));
+  }
+  return worst / ref.L;
+}
+
 const singles = { gentleS, hairpin, cusp, collapsed, quarter, turn3d } as const;
 
 function within(actual: number, expected: number, tol: number, what: string) {
@@ -106,14 +118,41 @@ describe('arcLength on random curves (default accuracy)', () => {
       ],
     ];
     for (const [k, q] of quartics.entries()) {
-      const ref = reference(toVecs(q));
-      const table = arcLength(q);
-      let worst = 0;
-      for (let i = 0; i <= 1000; i++) {
-        const u = i / 1000;
-        worst = Math.max(worst, Math.abs(ref.s(table.tAt(u * table.length)) - u * ref.L));
-      }
-      within(worst, 0, 1e-8 * ref.L, `quartic ${k} along-path error`);
+      within(alongError(q), 0, 1e-8, `quartic ${k} along-path error / L`);
+    }
+  });
+
+  it('2D cubics with a zero of |B′|² close to an interval stay within 1e-8·L', () => {
+    // Found by a random sweep: the exact reach test (2D cubics) let these through at a reach of
+    // 1 to 1.25 interval widths, with errors of 1.0e-8 to 6.5e-8·L.
+    const cubics: Point2[][] = [
+      [
+        { x: 20.71, y: 80.266 },
+        { x: 22.453, y: -35.081 },
+        { x: -2.638, y: 70.271 },
+        { x: 50.443, y: -10.15 },
+      ],
+      [
+        { x: -66.956, y: 73.594 },
+        { x: -97.68, y: 99.174 },
+        { x: 12.131, y: 89.553 },
+        { x: -77.419, y: 16.852 },
+      ],
+      [
+        { x: -87.535, y: -4.912 },
+        { x: 40.193, y: -69.555 },
+        { x: -15.813, y: 35.284 },
+        { x: 18.503, y: -13.41 },
+      ],
+      [
+        { x: 3.042, y: -70.526 },
+        { x: 68.341, y: 4.207 },
+        { x: 99.738, y: 89.556 },
+        { x: -31.594, y: -3.091 },
+      ],
+    ];
+    for (const [k, c] of cubics.entries()) {
+      within(alongError(c), 0, 1e-8, `cubic ${k} along-path error / L`);
     }
   });
 
