@@ -283,11 +283,13 @@ function measure(c: Contender, n: number): Result {
     }
     best = Math.min(best, (now() - r0) / framesPerRound);
   }
-  // Allocation: heapUsed across frames after a full GC, and 20 frames after it (a full GC can
-  // throw away optimised code whose embedded objects died, and the frames until it is
-  // re-optimised run unoptimised and box their numbers: that is the JIT, not the steady state).
+  // Allocation: heapUsed across frames after a full GC, and max(20, 2·10^5 / N) frames after it
+  // (a full GC can throw away optimised code whose embedded objects died, and the frames until
+  // it is re-optimised run unoptimised and box their numbers: that is the JIT, not the steady
+  // state; 20 frames, 2·10^4 tween-frames at N = 10^3, were not always enough for it).
   gc();
-  for (let f = 0; f < 20; f++) {
+  const settle = Math.max(20, Math.ceil(2e5 / n));
+  for (let f = 0; f < settle; f++) {
     t += DT;
     c.frame(t);
   }
@@ -326,7 +328,31 @@ function measure(c: Contender, n: number): Result {
   return { ns: (best * 1e6) / n, bytes, create, warm, error, kept };
 }
 
-function batchVsFloor(n: number): { batch: number; floor: number; error: number } {
+/**
+ * The batch's floor: the bare loop as a top-level function of its arrays. (A closure over them
+ * is what TurboFan specialises to its context the first time, embedding the arrays and their
+ * lengths: 2.1–2.5 ns at the first N and 4.6–5.4 ns at every later N in one process; the
+ * table shows that closure too, as `closure floor`.)
+ */
+function floorLoop(
+  t: number,
+  n: number,
+  start: Float64Array,
+  inverse: Float64Array,
+  from: Float64Array,
+  to: Float64Array,
+  values: Float64Array,
+): void {
+  for (let i = 0; i < n; i++) {
+    let p = (t - (start[i] as number)) * (inverse[i] as number);
+    // biome-ignore lint/complexity/useMathMinMax: the floor is the barest loop
+    p = p < 0 ? 0 : p > 1 ? 1 : p;
+    const e = ease(p);
+    values[i] = (from[i] as number) * (1 - e) + (to[i] as number) * e;
+  }
+}
+
+function batchVsFloor(n: number): { batch: number; floor: number; closure: number; error: number } {
   const batch = new tween.TweenBatch(n, { easing: ease });
   for (let i = 0; i < n; i++) batch.add(0, 100, DURATION, 0, T0);
   const start = new Float64Array(n).fill(T0);
@@ -334,18 +360,20 @@ function batchVsFloor(n: number): { batch: number; floor: number; error: number 
   const from = new Float64Array(n);
   const to = new Float64Array(n).fill(100);
   const values = new Float64Array(n);
-  const floorFrame = (t: number) => {
+  const closureValues = new Float64Array(n);
+  const closureFrame = (t: number) => {
     for (let i = 0; i < n; i++) {
       let p = (t - (start[i] as number)) * (inverse[i] as number);
       // biome-ignore lint/complexity/useMathMinMax: the floor is the barest loop
       p = p < 0 ? 0 : p > 1 ? 1 : p;
       const e = ease(p);
-      values[i] = (from[i] as number) * (1 - e) + (to[i] as number) * e;
+      closureValues[i] = (from[i] as number) * (1 - e) + (to[i] as number) * e;
     }
   };
   const frames = Math.max(20, Math.min(2000, Math.round(2e7 / n)));
   let bestBatch = Number.POSITIVE_INFINITY;
   let bestFloor = Number.POSITIVE_INFINITY;
+  let bestClosure = Number.POSITIVE_INFINITY;
   let t = T0;
   for (let round = 0; round < 7; round++) {
     let r0 = now();
@@ -355,37 +383,64 @@ function batchVsFloor(n: number): { batch: number; floor: number; error: number 
     }
     bestBatch = Math.min(bestBatch, (now() - r0) / frames);
     r0 = now();
-    for (let f = 0; f < frames; f++) floorFrame(t);
+    for (let f = 0; f < frames; f++) floorLoop(t, n, start, inverse, from, to, values);
     bestFloor = Math.min(bestFloor, (now() - r0) / frames);
+    r0 = now();
+    for (let f = 0; f < frames; f++) closureFrame(t);
+    bestClosure = Math.min(bestClosure, (now() - r0) / frames);
   }
-  floorFrame(t);
   let error = 0;
-  for (let k = 0; k < n; k++)
-    error = Math.max(error, Math.abs((batch.values[k] as number) - (values[k] as number)));
-  return { batch: (bestBatch * 1e6) / n, floor: (bestFloor * 1e6) / n, error };
+  for (let k = 0; k < n; k++) {
+    const v = batch.values[k] as number;
+    error = Math.max(
+      error,
+      Math.abs(v - (values[k] as number)),
+      Math.abs(v - (closureValues[k] as number)),
+    );
+  }
+  return {
+    batch: (bestBatch * 1e6) / n,
+    floor: (bestFloor * 1e6) / n,
+    closure: (bestClosure * 1e6) / n,
+    error,
+  };
 }
 
-/** 10^6 create-and-finish cycles: the heap after equals the heap before. */
+/**
+ * 10^6 create-and-finish cycles: the heap after equals the heap before. 10^5 cycles run first,
+ * so that the code and type feedback the JIT builds for this loop are not counted as kept.
+ */
 function releaseCheck(): { before: number; after: number } {
   const s = new tween.Scheduler();
   s.tick(0);
   const target = { x: 0 };
-  gc();
-  const before = process.memoryUsage().heapUsed;
   let t = 0;
-  for (let i = 0; i < 1_000_000; i++) {
+  const cycle = () => {
     const a = s.animate(target, { x: [0, 1] }, { duration: 10 });
     a.onComplete = () => {};
     t += 16;
     s.tick(t);
     t += 16;
     s.tick(t);
-  }
-  gc();
+  };
+  for (let i = 0; i < 100_000; i++) cycle();
+  // Full GCs age the bytecode of functions that no longer run (the other contenders') until V8
+  // flushes it: without several here, that flushing lands between the two readings (≈ −0.26 MB).
+  for (let k = 0; k < 8; k++) gc();
+  const before = process.memoryUsage().heapUsed;
+  for (let i = 0; i < 1_000_000; i++) cycle();
+  for (let k = 0; k < 8; k++) gc();
   const after = process.memoryUsage().heapUsed;
   if (s.size !== 0) throw new Error(`releaseCheck: ${s.size} tweens still held`);
   return { before, after };
 }
+
+// Every contender inlines this one easing function, whose type feedback is shared: run it over
+// its whole domain first, so that the first contender whose frames cross progress 0.5 (during
+// its timed rounds at N = 10^3) is not the one deoptimised there.
+let easeSum = 0;
+for (let i = 0; i <= 10_000; i++) easeSum += ease(i / 10_000);
+if (!(easeSum > 0)) throw new Error('ease warm-up');
 
 const contenders = [floor(), casteljau(), gsapContender(), tweenJs(), animeJs(), motionContender()];
 const fmt = (x: number, d = 1) => (x >= 100 ? x.toFixed(0) : x.toFixed(d));
@@ -432,12 +487,14 @@ for (const n of [1_000, 10_000, 100_000]) {
 }
 
 console.log('\nTyped-array batch (TweenBatch.update) vs a bare SoA loop into a Float64Array');
-console.log('| N | batch ns / item | floor ns / item | batch / floor | max |diff| |');
-console.log('|---:|---:|---:|---:|---:|');
+console.log(
+  '| N | batch ns / item | floor ns / item | batch / floor | closure floor ns / item | max |diff| |',
+);
+console.log('|---:|---:|---:|---:|---:|---:|');
 for (const n of [1_000, 10_000, 100_000]) {
   const r = batchVsFloor(n);
   console.log(
-    `| ${n} | ${fmt(r.batch, 2)} | ${fmt(r.floor, 2)} | ${(r.batch / r.floor).toFixed(2)} | ${r.error} |`,
+    `| ${n} | ${fmt(r.batch, 2)} | ${fmt(r.floor, 2)} | ${(r.batch / r.floor).toFixed(2)} | ${fmt(r.closure, 2)} | ${r.error} |`,
   );
 }
 
