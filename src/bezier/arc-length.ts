@@ -183,13 +183,16 @@ function node(t: number, nd: number[], o: number): void {
   const c22 = c2 * c2;
   const r2 = r * r;
   nd[o + 7] = r;
-  const ip = r * r;
-  nd[o + 12] = Math.abs(p1) * ip;
-  nd[o + 13] = Math.abs(p2) * ip;
-  nd[o + 14] = Math.abs(p3) * ip;
-  nd[o + 15] = Math.abs(p4) * ip;
-  nd[o + 16] = Math.abs(p5) * ip;
-  nd[o + 17] = tail * ip;
+  if (rootCount < 0) {
+    // The coefficient bound's data, where the zeros of P are not known (see `cauchyReaches`).
+    const ip = r * r;
+    nd[o + 12] = Math.abs(p1) * ip;
+    nd[o + 13] = Math.abs(p2) * ip;
+    nd[o + 14] = Math.abs(p3) * ip;
+    nd[o + 15] = Math.abs(p4) * ip;
+    nd[o + 16] = Math.abs(p5) * ip;
+    nd[o + 17] = tail * ip;
+  }
   nd[o + 8] = -c2 * r2;
   nd[o + 9] = (2 * c22 - c3) * r2 * r;
   nd[o + 10] = (5 * c2 * c3 - c4 - 5 * c22 * c2) * r2 * r2;
@@ -317,7 +320,7 @@ const REACH = 1.5;
 /** The zeros of g = x′ + iy′ on the current (2D, degree ≤ 3) segment (see `loadRoots`). */
 const rootRe = /*#__PURE__*/ zeros(2);
 const rootIm = /*#__PURE__*/ zeros(2);
-/** How many; −1: not known (3D or above degree 3), use the coefficient bound `cauchyReaches`. */
+/** How many; −1: not known (3D or above degree 3), then `cauchyReaches` decides instead. */
 let rootCount = 0;
 /** Allowance for rounding in the roots (a double root's are only good to about √ε). */
 const ROOT_SLACK = 1e-7;
@@ -378,7 +381,6 @@ function loadRoots(dim: 2 | 3): void {
  * rules built from them behave as their O(dt¹²) error terms say.
  */
 function reaches(ta: number, tb: number): boolean {
-  if (rootCount < 0) return false;
   const lim = REACH * (tb - ta) + ROOT_SLACK;
   for (let j = 0; j < rootCount; j++) {
     const x = rootRe[j];
@@ -520,7 +522,8 @@ function refine(r: Refiner, a: number, b: number, W: number, s0: number, depth: 
     const lengthErr = Math.abs(A + B - W) / (r.relTol * W);
     // The check trusts the error to peak at the middle, as its O(W¹²) term says; where the
     // interval outruns the end nodes' Taylor data (a complex zero of P near) it need not: split.
-    const reach = reaches(ta, tb) || (cauchyReaches(nd, a, dt) && cauchyReaches(nd, b, dt));
+    const reach =
+      rootCount >= 0 ? reaches(ta, tb) : cauchyReaches(nd, a, dt) && cauchyReaches(nd, b, dt);
     const invErr = reach ? Math.abs(A - B) / (2 * r.invTol) : Number.POSITIVE_INFINITY;
     if (lengthErr <= LOOSE) {
       if (invErr <= 1) {
@@ -597,9 +600,8 @@ function gl4(f: Flat, i: number, a: number, b: number): number {
  * inside the interval, with a bisection fallback.
  *
  * Accuracy: along-path error |s(tAt(s)) − s| ≤ `accuracy` × length, relative (default 1e-8;
- * measured ≤ 3.3e-9 × length on the test cubics, 1.3e-10 on a 50-point road, ≤ 6.9e-9 on 8000
- * random 2D and 3D curves of degree 2–5 with near-cusps and collapsed handles, but for a few
- * collapsed handles at up to 1.2e-8, as before the exact test).
+ * measured ≤ 3.3e-9 × length on the test cubics, 1.3e-10 on a 50-point road, ≤ 6.9e-9 on 10000
+ * random 2D and 3D curves of degree 2–5 with near-cusps and collapsed handles).
  * Cost: 2–16 intervals per cubic segment at the default (see bench/bezier.md);
  * `accuracy: 1e-6` builds fewer for tables rebuilt every frame.
  * Throws TypeError/RangeError for a bad curve, path or accuracy.

@@ -123,8 +123,10 @@ describe('arcLength on random curves (default accuracy)', () => {
   });
 
   it('2D cubics with a zero of |B′|² close to an interval stay within 1e-8·L', () => {
-    // Found by a random sweep: the exact reach test (2D cubics) let these through at a reach of
-    // 1 to 1.25 interval widths, with errors of 1.0e-8 to 6.5e-8·L.
+    // Found by a random sweep: the exact reach test (2D cubics) let the first four through at a
+    // reach of 1 to 1.25 interval widths, with errors of 1.0e-8 to 6.5e-8·L; the coefficient
+    // bound passed an interval of the fifth (a collapsed handle) with a zero of |B′|² 1.1 widths
+    // from its end, at 1.24e-8·L.
     const cubics: Point2[][] = [
       [
         { x: 20.71, y: 80.266 },
@@ -149,6 +151,12 @@ describe('arcLength on random curves (default accuracy)', () => {
         { x: 68.341, y: 4.207 },
         { x: 99.738, y: 89.556 },
         { x: -31.594, y: -3.091 },
+      ],
+      [
+        { x: 81.549, y: -12.484 },
+        { x: 81.549, y: -12.484 },
+        { x: -61.362, y: 89.136 },
+        { x: -98.028, y: 49.072 },
       ],
     ];
     for (const [k, c] of cubics.entries()) {
