@@ -6,6 +6,9 @@ import { describeEasing } from '../../src/easing/registry';
 import { type Curve, curveOf } from '../support/curve-text';
 import { exactCubicBezier, referenceCubicBezier } from '../support/reference-bezier';
 
+// Fixed seed and no shrinking marathon: a failing property reports at once and replays the same.
+fc.configureGlobal({ seed: 20261213, endOnFailure: true });
+
 /** mulberry32: a small seeded PRNG, so every run tests the same (curve, x) pairs. */
 function prng(seed: number): () => number {
   let a = seed;

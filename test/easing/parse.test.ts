@@ -9,6 +9,9 @@ import { describeEasing } from '../../src/easing/registry';
 import { serializeEasing } from '../../src/easing/serialize';
 import { steps } from '../../src/easing/steps';
 
+// Fixed seed and no shrinking marathon: a failing property reports at once and replays the same.
+fc.configureGlobal({ seed: 20261213, endOnFailure: true });
+
 const probe = JSON.parse(
   fs.readFileSync(new URL('./chromium-parse-probe.json', import.meta.url), 'utf8'),
 ) as { chromium: string; entries: { text: string; serialized: string | null }[] };
