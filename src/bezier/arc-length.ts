@@ -63,19 +63,13 @@ export interface ArcLengthOptions extends AccuracyOptions {}
 const NODE = 18;
 
 /**
- * The table under construction, one entry per interval (copied out at the end): start distance,
- * 1/length, t₀, dt, segment, flag (0: polynomial inverse; 1, 2, 3: Newton, zero speed at the
- * start, end or both) and K inverse coefficients.
+ * The table is one packed array, ROW numbers per interval: start distance, 1/length, t₀, dt,
+ * segment, flag (0: polynomial inverse; 1, 2, 3: Newton, zero speed at the start, end or both),
+ * then the K inverse coefficients c₁…c₁₁ (one allocation, and a query reads one cache line or two).
  */
-interface Rows {
-  starts: number[];
-  inv: number[];
-  t0: number[];
-  dt: number[];
-  seg: number[];
-  flag: number[];
-  coef: number[];
-}
+const ROW = 17;
+/** Offset of the inverse coefficients within a row. */
+const COEF = 6;
 
 /** The current segment's hodograph in power form, B′(t) = Σ eₖtᵏ (three numbers per term). */
 let pow = /*#__PURE__*/ zeros(18);
@@ -86,9 +80,21 @@ let q = /*#__PURE__*/ zeros(24);
 /** Loads segment i's hodograph into `pow`: eₖ = C(m, k)·ΔᵏQ₀ from its Bernstein points Qⱼ. */
 function loadSegment(f: Flat, i: number): void {
   const m = Math.max(f.deg[i] - 1, 0);
-  if (pow.length < 3 * (m + 1)) pow = zeros(3 * (m + 1));
   const h = f.hod;
   const o = f.hoff[i];
+  powDeg = m;
+  if (m === 2) {
+    // Cubic: e₀ = Q₀, e₁ = 2(Q₁ − Q₀), e₂ = Q₀ − 2Q₁ + Q₂.
+    for (let c = 0; c < 3; c++) {
+      const q0 = h[o + c];
+      const q1 = h[o + 3 + c];
+      pow[c] = q0;
+      pow[3 + c] = 2 * (q1 - q0);
+      pow[6 + c] = q0 - 2 * q1 + h[o + 6 + c];
+    }
+    return;
+  }
+  if (pow.length < 3 * (m + 1)) pow = zeros(3 * (m + 1));
   for (let j = 0; j < 3 * (m + 1); j++) pow[j] = h[o + j];
   // Forward differences in place: pow[k] = ΔᵏQ₀, then the binomial factor.
   for (let k = 1; k <= m; k++) {
@@ -101,7 +107,6 @@ function loadSegment(f: Flat, i: number): void {
     binom = (binom * (m - k + 1)) / k;
     for (let c = 0; c < 3; c++) pow[3 * k + c] *= binom;
   }
-  powDeg = m;
 }
 
 /**
@@ -122,8 +127,6 @@ function node(t: number, nd: number[], o: number): void {
   let p3: number;
   let p4: number;
   let p5 = 0;
-  /** Σₖ₌₆ |pₖ| (degree 4 and up). */
-  let tail = 0;
   const e = pow;
   if (powDeg === 2) {
     // Cubic: B′(t + h) = B′(t) + B″(t)·h + e₂h², so P is a quartic in h.
@@ -139,27 +142,14 @@ function node(t: number, nd: number[], o: number): void {
     p3 = 2 * (x1 * e[6] + y1 * e[7] + z1 * e[8]);
     p4 = e[6] * e[6] + e[7] * e[7] + e[8] * e[8];
   } else {
-    const m = powDeg;
-    if (q.length < 3 * (m + 6)) q = zeros(3 * (m + 6));
-    for (let j = 0; j < 3 * (m + 1); j++) q[j] = e[j];
-    for (let j = 3 * (m + 1); j < q.length; j++) q[j] = 0;
-    // Taylor shift to t by repeated synthetic division; q[k] is final after pass k.
-    for (let k = 0; k < m; k++) {
-      for (let j = m - 1; j >= k; j--) {
-        for (let c = 0; c < 3; c++) q[3 * j + c] += t * q[3 * j + 3 + c];
-      }
-    }
-    p0 = dot(0, 0);
-    p1 = 2 * dot(0, 1);
-    p2 = 2 * dot(0, 2) + dot(1, 1);
-    p3 = 2 * (dot(0, 3) + dot(1, 2));
-    p4 = 2 * (dot(0, 4) + dot(1, 3)) + dot(2, 2);
-    p5 = 2 * (dot(0, 5) + dot(1, 4) + dot(2, 3));
-    for (let k = 6; k <= 2 * m; k++) {
-      let p = 0;
-      for (let i = Math.max(0, k - m); i <= Math.min(k, m); i++) p += dot(i, k - i);
-      tail += Math.abs(p);
-    }
+    // Other degrees out of line, so that the cubic case stays small enough to inline.
+    seriesP(t);
+    p0 = ps[0];
+    p1 = ps[1];
+    p2 = ps[2];
+    p3 = ps[3];
+    p4 = ps[4];
+    p5 = ps[5];
   }
   const w0 = Math.sqrt(p0);
   const r = 1 / w0;
@@ -191,12 +181,42 @@ function node(t: number, nd: number[], o: number): void {
     nd[o + 14] = Math.abs(p3) * ip;
     nd[o + 15] = Math.abs(p4) * ip;
     nd[o + 16] = Math.abs(p5) * ip;
-    nd[o + 17] = tail * ip;
+    nd[o + 17] = powDeg === 2 ? 0 : ps[6] * ip;
   }
   nd[o + 8] = -c2 * r2;
   nd[o + 9] = (2 * c22 - c3) * r2 * r;
   nd[o + 10] = (5 * c2 * c3 - c4 - 5 * c22 * c2) * r2 * r2;
   nd[o + 11] = (6 * c2 * c4 + 3 * c3 * c3 + 14 * c22 * c22 - c5 - 21 * c22 * c3) * r2 * r2 * r;
+}
+
+/** p₀…p₅ and Σₖ₌₆ |pₖ| of the Taylor series of P at t, for a hodograph of degree ≠ 2. */
+const ps = /*#__PURE__*/ zeros(7);
+
+/** Writes P's Taylor data at t into `ps`: a Taylor shift of `pow` into `q`, then products. */
+function seriesP(t: number): void {
+  const m = powDeg;
+  if (q.length < 3 * (m + 6)) q = zeros(3 * (m + 6));
+  for (let j = 0; j < 3 * (m + 1); j++) q[j] = pow[j];
+  for (let j = 3 * (m + 1); j < q.length; j++) q[j] = 0;
+  // Taylor shift to t by repeated synthetic division; q[k] is final after pass k.
+  for (let k = 0; k < m; k++) {
+    for (let j = m - 1; j >= k; j--) {
+      for (let c = 0; c < 3; c++) q[3 * j + c] += t * q[3 * j + 3 + c];
+    }
+  }
+  ps[0] = dot(0, 0);
+  ps[1] = 2 * dot(0, 1);
+  ps[2] = 2 * dot(0, 2) + dot(1, 1);
+  ps[3] = 2 * (dot(0, 3) + dot(1, 2));
+  ps[4] = 2 * (dot(0, 4) + dot(1, 3)) + dot(2, 2);
+  ps[5] = 2 * (dot(0, 5) + dot(1, 4) + dot(2, 3));
+  let tail = 0;
+  for (let k = 6; k <= 2 * m; k++) {
+    let p = 0;
+    for (let i = Math.max(0, k - m); i <= Math.min(k, m); i++) p += dot(i, k - i);
+    tail += Math.abs(p);
+  }
+  ps[6] = tail;
 }
 
 /** qᵢ·qⱼ of the shifted hodograph coefficients in `q`. */
@@ -415,25 +435,7 @@ function horner(c: ArrayLike<number>, k: number, u: number): number {
 /** Scratch stack of build nodes for `refine` (the build is synchronous, so one suffices). */
 let nodes = /*#__PURE__*/ zeros(NODE * (MAX_DEPTH + 8));
 /** Scratch rows of the table being built (the build is synchronous, so one set suffices). */
-const rows: Rows = /*#__PURE__*/ makeRows(64);
-
-function makeRows(n: number): Rows {
-  const seg: number[] = [];
-  const flag: number[] = [];
-  for (let k = 0; k < n; k++) {
-    seg.push(0);
-    flag.push(0);
-  }
-  return {
-    starts: zeros(n),
-    inv: zeros(n),
-    t0: zeros(n),
-    dt: zeros(n),
-    seg,
-    flag,
-    coef: zeros(K * n),
-  };
-}
+const rows = /*#__PURE__*/ zeros(ROW * 64);
 
 interface Refiner {
   f: Flat;
@@ -448,35 +450,26 @@ interface Refiner {
 
 /**
  * Writes row r.n (not yet counted; its coefficients are written by the caller) and returns the
- * offset of its coefficients in `rows.coef`.
+ * offset of its coefficients in `rows`.
  */
 function row(r: Refiner, s0: number, ds: number, t0: number, dt: number, flag: number): number {
-  const n = r.n;
-  if (n === rows.starts.length) {
-    // Double every column (a loop: spreading a long array overflows the call stack).
-    for (let k = 0; k < n; k++) {
-      rows.starts.push(0);
-      rows.inv.push(0);
-      rows.t0.push(0);
-      rows.dt.push(0);
-      rows.seg.push(0);
-      rows.flag.push(0);
-    }
-    for (let k = 0; k < K * n; k++) rows.coef.push(0);
-  }
-  rows.starts[n] = s0;
-  rows.inv[n] = 1 / ds;
-  rows.t0[n] = t0;
-  rows.dt[n] = dt;
-  rows.seg[n] = r.i;
-  rows.flag[n] = flag;
-  return K * n;
+  const o = ROW * r.n;
+  // Double the scratch (a loop: spreading a long array overflows the call stack).
+  if (o === rows.length) for (let k = 0; k < o; k++) rows.push(0);
+  const w = rows;
+  w[o] = s0;
+  w[o + 1] = 1 / ds;
+  w[o + 2] = t0;
+  w[o + 3] = dt;
+  w[o + 4] = r.i;
+  w[o + 5] = flag;
+  return o + COEF;
 }
 
 /** Appends a Newton row (identity coefficients). */
 function newtonRow(r: Refiner, s0: number, ds: number, t0: number, dt: number, flag: number) {
   const o = row(r, s0, ds, t0, dt, flag);
-  const c = rows.coef;
+  const c = rows;
   c[o] = 1;
   for (let k = 1; k < K; k++) c[o + k] = 0;
   r.n++;
@@ -528,15 +521,15 @@ function refine(r: Refiner, a: number, b: number, W: number, s0: number, depth: 
     if (lengthErr <= LOOSE) {
       if (invErr <= 1) {
         r.top = c;
-        hermiteInverse(nd, a, b, W, rows.coef, row(r, s0, A + B, ta, dt, 0));
+        hermiteInverse(nd, a, b, W, rows, row(r, s0, A + B, ta, dt, 0));
         r.n++;
         return A + B;
       }
       if (invErr <= LOOSE) {
         r.top = c;
-        hermiteInverse(nd, a, c, A, rows.coef, row(r, s0, A, ta, tc - ta, 0));
+        hermiteInverse(nd, a, c, A, rows, row(r, s0, A, ta, tc - ta, 0));
         r.n++;
-        hermiteInverse(nd, c, b, B, rows.coef, row(r, s0 + A, B, tc, tb - tc, 0));
+        hermiteInverse(nd, c, b, B, rows, row(r, s0 + A, B, tc, tb - tc, 0));
         r.n++;
         return A + B;
       }
@@ -639,16 +632,7 @@ export function arcLength<P extends Point>(
   segS[f.count] = total;
   segFirst[f.count] = r.n;
   const n = r.n;
-  const table: Rows = {
-    starts: rows.starts.slice(0, n),
-    inv: rows.inv.slice(0, n),
-    t0: rows.t0.slice(0, n),
-    dt: rows.dt.slice(0, n),
-    seg: rows.seg.slice(0, n),
-    flag: rows.flag.slice(0, n),
-    coef: rows.coef.slice(0, K * n),
-  };
-  return new ArcTable<P>(f, table, total, segS, segFirst, accuracy);
+  return new ArcTable<P>(f, rows.slice(0, ROW * n), n, total, segS, segFirst, accuracy);
 }
 
 /** Length between the nodes at a and a + NODE: the Hermite rule, or GL4 next to a zero speed. */
@@ -671,6 +655,11 @@ let brk: number[] = [0, 1];
  */
 function pieces(f: Flat, i: number): number {
   const m = Math.max(f.deg[i] - 1, 0);
+  if (rootsClear()) {
+    brk[0] = 0;
+    brk[1] = 1;
+    return 2;
+  }
   if (sub.length < 6 * (m + 1) * (CLEAR_DEPTH + 1)) sub = zeros(6 * (m + 1) * (CLEAR_DEPTH + 1));
   if (clearOfZero(f.hod, f.hoff[i], m, 0)) {
     brk[0] = 0;
@@ -680,6 +669,23 @@ function pieces(f: Flat, i: number): number {
   brk = speedBreaks(f, i);
   return brk.length;
 }
+
+/**
+ * Whether the zeros of P are known (see `loadRoots`) and all keep CLEAR from [0, 1]: then the
+ * speed cannot vanish on the segment, and the reach test alone grades the intervals towards them.
+ */
+function rootsClear(): boolean {
+  if (rootCount < 0) return false;
+  for (let j = 0; j < rootCount; j++) {
+    const x = rootRe[j];
+    const dx = x < 0 ? -x : x > 1 ? x - 1 : 0;
+    if (dx * dx + rootIm[j] * rootIm[j] <= CLEAR * CLEAR) return false;
+  }
+  return true;
+}
+
+/** Distance from [0, 1] beyond which `rootsClear` trusts a known zero of P not to matter. */
+const CLEAR = 0.01;
 
 /** Halvings `clearOfZero` tries before giving up. */
 const CLEAR_DEPTH = 3;
@@ -735,13 +741,8 @@ class ArcTable<P extends Point> implements ArcLength<P> {
   readonly dimension: 2 | 3;
   readonly intervals: number;
   readonly #f: Flat;
-  readonly #starts: number[];
-  readonly #inv: number[];
-  readonly #t0: number[];
-  readonly #dt: number[];
-  readonly #coef: number[];
-  readonly #seg: number[];
-  readonly #flag: number[];
+  /** The packed rows (see ROW). */
+  readonly #tab: number[];
   readonly #segS: number[];
   readonly #segFirst: number[];
   readonly #bucket: number[];
@@ -751,21 +752,22 @@ class ArcTable<P extends Point> implements ArcLength<P> {
   #locSeg = 0;
   #locT = 0;
 
-  constructor(f: Flat, b: Rows, L: number, segS: number[], segFirst: number[], accuracy: number) {
-    const N = b.starts.length;
+  constructor(
+    f: Flat,
+    tab: number[],
+    N: number,
+    L: number,
+    segS: number[],
+    segFirst: number[],
+    accuracy: number,
+  ) {
     this.length = L;
     this.segments = f.count;
     this.closed = f.closed;
     this.dimension = f.dim;
     this.intervals = N;
     this.#f = f;
-    this.#starts = b.starts;
-    this.#inv = b.inv;
-    this.#t0 = b.t0;
-    this.#dt = b.dt;
-    this.#coef = b.coef;
-    this.#seg = b.seg;
-    this.#flag = b.flag;
+    this.#tab = tab;
     this.#segS = segS;
     this.#segFirst = segFirst;
     // Bucket k holds the interval containing s = k·L/G: a lookup is one multiply and a short walk.
@@ -773,7 +775,7 @@ class ArcTable<P extends Point> implements ArcLength<P> {
     const bucket = zeros(G);
     for (let k = 0, i = 0; k < G; k++) {
       const s = (k * L) / G;
-      while (i + 1 < N && b.starts[i + 1] <= s) i++;
+      while (i + 1 < N && tab[ROW * i + ROW] <= s) i++;
       bucket[k] = i;
     }
     this.#bucket = bucket;
@@ -803,27 +805,28 @@ class ArcTable<P extends Point> implements ArcLength<P> {
       this.#locT = 1;
       return;
     }
-    const starts = this.#starts;
+    const tab = this.#tab;
     const G = this.#bucket.length;
     let k = Math.floor(s * this.#scaleG);
     if (k >= G) k = G - 1;
     let i = this.#bucket[k];
-    while (i + 1 < N && starts[i + 1] <= s) i++;
-    this.#locSeg = this.#seg[i];
-    let u = (s - starts[i]) * this.#inv[i];
+    while (i + 1 < N && tab[ROW * i + ROW] <= s) i++;
+    const o = ROW * i;
+    this.#locSeg = tab[o + 4];
+    let u = (s - tab[o]) * tab[o + 1];
     if (u < 0) u = 0;
     else if (u > 1) u = 1;
-    const t0 = this.#t0[i];
-    const dt = this.#dt[i];
-    const fl = this.#flag[i];
+    const t0 = tab[o + 2];
+    const dt = tab[o + 3];
+    const fl = tab[o + 5];
     if (fl === 0) {
-      const tau = horner(this.#coef, K * i, u);
+      const tau = horner(tab, o + COEF, u);
       this.#locT = tau <= 0 ? t0 : tau >= 1 ? t0 + dt : t0 + dt * tau;
       return;
     }
     // s grows like (t − t_cusp)² next to a zero speed: start from that shape.
     const guess = fl === 1 ? Math.sqrt(u) : fl === 2 ? 1 - Math.sqrt(1 - u) : u;
-    this.#locT = this.#newton(this.#locSeg, t0, dt, starts[i], s, t0 + dt * guess);
+    this.#locT = this.#newton(this.#locSeg, t0, dt, tab[o], s, t0 + dt * guess);
   }
 
   /** Newton's method on s(t) = s0 + ∫ |B′| − s, kept inside [t0, t0 + dt] (bisection fallback). */
@@ -866,16 +869,17 @@ class ArcTable<P extends Point> implements ArcLength<P> {
     const si = t >= count ? count - 1 : Math.floor(t);
     const lt = t - si;
     if (lt >= 1) return this.#segS[si + 1];
-    const T0 = this.#t0;
+    const tab = this.#tab;
     let lo = this.#segFirst[si];
     let hi = this.#segFirst[si + 1] - 1;
     if (hi < lo) return this.#segS[si];
     while (lo < hi) {
       const mid = (lo + hi + 1) >> 1;
-      if (T0[mid] <= lt) lo = mid;
+      if (tab[ROW * mid + 2] <= lt) lo = mid;
       else hi = mid - 1;
     }
-    return this.#starts[lo] + gl4(this.#f, si, T0[lo], Math.max(lt, T0[lo]));
+    const t0 = tab[ROW * lo + 2];
+    return tab[ROW * lo] + gl4(this.#f, si, t0, Math.max(lt, t0));
   }
 
   pointAt(s: number, out?: Mutable<P>): P {

@@ -31,6 +31,19 @@ export function isPath(value: unknown): value is BezierPath {
   );
 }
 
+/** Zeros to copy from: a slice of a packed double array is the fastest way to allocate one. */
+const ZERO = /*#__PURE__*/ zeros(256);
+
+/** n zeros as packed doubles, like `zeros` but allocated faster (a literal or a slice). */
+function doubles(n: number): number[] {
+  if (n === 1) {
+    const a = [0.5];
+    a[0] = 0;
+    return a;
+  }
+  return n <= ZERO.length ? ZERO.slice(0, n) : zeros(n);
+}
+
 /** Validates a curve or a path and builds its flat form. */
 export function toFlat(fn: string, param: string, input: unknown): Flat {
   let curves: readonly Curve<Point>[];
@@ -62,13 +75,13 @@ export function toFlat(fn: string, param: string, input: unknown): Flat {
     h2points += Math.max(n - 2, 1);
   }
   const count = curves.length;
-  const deg = zeros(count);
-  const off = zeros(count);
-  const hoff = zeros(count);
-  const h2off = zeros(count);
-  const ctrl = zeros(3 * points);
-  const hod = zeros(3 * hpoints);
-  const hod2 = zeros(3 * h2points);
+  const deg = doubles(count);
+  const off = doubles(count);
+  const hoff = doubles(count);
+  const h2off = doubles(count);
+  const ctrl = doubles(3 * points);
+  const hod = doubles(3 * hpoints);
+  const hod2 = doubles(3 * h2points);
   let o = 0;
   let ho = 0;
   let h2o = 0;
