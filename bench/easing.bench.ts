@@ -89,27 +89,30 @@ const HOT: [number, number, number, number] = [0.25, 0.1, 0.25, 1];
 
 // ------------------------------------------------------------------ timed loops
 // Each contender gets its own copy of each loop (new Function), so call sites stay monomorphic.
+// The copy's source starts with a comment naming the contender: V8 caches `new Function` by its
+// source text, and copies with the same text share one feedback vector, i.e. one call site for
+// every contender (megamorphic, never inlined: the floor measured 7 ns instead of 1).
 type HotLoop = (f: Easing, xs: Float64Array) => number;
 type ManyLoop = (fs: Easing[], xs: Float64Array) => number;
 type BuildLoop = (make: Factory, curves: Float64Array, out: Easing[]) => number;
-const hotLoop = (): HotLoop =>
+const hotLoop = (tag: string): HotLoop =>
   new Function(
     'f',
     'xs',
-    'let s = 0; for (let i = 0; i < xs.length; i++) s += f(xs[i]); return s;',
+    `// ${tag}\nlet s = 0; for (let i = 0; i < xs.length; i++) s += f(xs[i]); return s;`,
   ) as HotLoop;
-const manyLoop = (): ManyLoop =>
+const manyLoop = (tag: string): ManyLoop =>
   new Function(
     'fs',
     'xs',
-    'let s = 0; for (let c = 0; c < fs.length; c++) { const f = fs[c]; const o = c * 1000; for (let i = 0; i < 1000; i++) s += f(xs[o + i]); } return s;',
+    `// ${tag}\nlet s = 0; for (let c = 0; c < fs.length; c++) { const f = fs[c]; const o = c * 1000; for (let i = 0; i < 1000; i++) s += f(xs[o + i]); } return s;`,
   ) as ManyLoop;
-const buildLoop = (): BuildLoop =>
+const buildLoop = (tag: string): BuildLoop =>
   new Function(
     'make',
     'curves',
     'out',
-    'for (let i = 0; i < out.length; i++) out[i] = make(curves[4 * i], curves[4 * i + 1], curves[4 * i + 2], curves[4 * i + 3]); return out.length;',
+    `// ${tag}\nfor (let i = 0; i < out.length; i++) out[i] = make(curves[4 * i], curves[4 * i + 1], curves[4 * i + 2], curves[4 * i + 3]); return out.length;`,
   ) as BuildLoop;
 
 /**
@@ -118,12 +121,12 @@ const buildLoop = (): BuildLoop =>
  * contention still show as noise, hence several rounds and the median).
  */
 type FirstLoop = (make: Factory, curves: Float64Array, out: Easing[]) => number;
-const firstLoop = (): FirstLoop =>
+const firstLoop = (tag: string): FirstLoop =>
   new Function(
     'make',
     'curves',
     'out',
-    'let s = 0; for (let i = 0; i < out.length; i++) { const f = make(curves[4 * i], curves[4 * i + 1], curves[4 * i + 2], curves[4 * i + 3]); out[i] = f; s += f(0.37); } return s;',
+    `// ${tag}\nlet s = 0; for (let i = 0; i < out.length; i++) { const f = make(curves[4 * i], curves[4 * i + 1], curves[4 * i + 2], curves[4 * i + 3]); out[i] = f; s += f(0.37); } return s;`,
   ) as FirstLoop;
 
 const now = (): number => {
@@ -168,10 +171,15 @@ interface Row {
 }
 const rows: Row[] = [];
 const ROUNDS = Number(process.env.ROUNDS ?? 7);
+/** `ONLY=motion,floor` runs the contenders whose names start with one of these (and the base). */
+const ONLY = process.env.ONLY?.split(',');
 /** Constructions per round: 10 × 1000 curves (GSAP's CustomEase, ~50 µs each, gets 1 × 1000). */
 const BUILD_REPEAT = 10;
 
 for (const contender of contenders) {
+  if (ONLY && contender !== contenders[0] && !ONLY.some((p) => contender.name.startsWith(p))) {
+    continue;
+  }
   const hotF = contender.make(...HOT);
   const fs: Easing[] = [];
   for (let c = 0; c < CURVES; c++) {
@@ -207,10 +215,10 @@ for (const contender of contenders) {
     throw new Error(`${contender.name}: max errors ${errHot} / ${errMany} exceed 1e-13`);
   }
 
-  const hot = hotLoop();
-  const many = manyLoop();
-  const build = buildLoop();
-  const first = firstLoop();
+  const hot = hotLoop(contender.name);
+  const many = manyLoop(contender.name);
+  const build = buildLoop(contender.name);
+  const first = firstLoop(contender.name);
   const built: Easing[] = new Array(CURVES).fill(floorFactory(0, 0, 1, 1));
   // Warm-up.
   hot(hotF, xs.subarray(0, 100_000));

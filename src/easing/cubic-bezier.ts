@@ -79,9 +79,11 @@ function head(x1: number, y1: number, x2: number, y2: number): number[] {
 /** The exact coefficients of the last curve `head` saw, when it has a flat inflection. */
 let DD: number[][] | undefined;
 
-/** The table T of cubic-bezier(x1, y1, x2, y2) (layout above). */
-function table(x1: number, y1: number, x2: number, y2: number): number[] {
-  const T = head(x1, y1, x2, y2);
+/** The table T of cubic-bezier(x1, y1, x2, y2), k = [x1, y1, x2, y2] (layout above). */
+function table(k: readonly number[]): number[] {
+  const y1 = k[1] as number;
+  const y2 = k[3] as number;
+  const T = head(k[0] as number, y1, k[2] as number, y2);
   // Huge y values: every input takes the safeguarded solve, which clamps to the finite range.
   if (!(Math.abs(y1) <= 2 ** 1000 && Math.abs(y2) <= 2 ** 1000)) return T;
   const a = T[0] as number;
@@ -167,19 +169,31 @@ function slowSolve(T: readonly number[], x: number, t: number): number {
 }
 
 /**
- * One Halley step on x(t_k + u) = x in cell o's Taylor form, w = x − X:
+ * The Halley step from t_k + u on x(t_k + u) = x in cell o's Taylor form, w = x − X:
  * r = (X + Xlo − x) + u·(p1 + u·(p2 + u·a)), d = r', q = r''/2, step = r·d/(d² − r·q).
- * Returns the new u when the step is accepted, else REJECT + u clamped (NaN stays NaN).
  */
-function halley(T: readonly number[], o: number, w: number, u: number): number {
+function halleyStep(T: readonly number[], o: number, w: number, u: number): number {
   const a = T[0] as number;
   const p1 = T[o + 6] as number;
   const p2 = T[o + 7] as number;
+  const q = p2 + 3 * a * u;
   const r = (T[o + 8] as number) - w + u * (p1 + u * (p2 + u * a));
-  const d = p1 + u * (2 * p2 + 3 * a * u);
-  const step = (r * d) / (d * d - r * (p2 + 3 * a * u));
-  const t = (T[o + 9] as number) + (u - step);
-  return Math.abs(step) <= ACCEPT * t * (1 - t)
+  const d = p1 + u * (p2 + q);
+  return (r * d) / (d * d - r * q);
+}
+
+/** A step is accepted when |step| ≤ ACCEPT·t·(1 − t) at the new t (see ACCEPT; NaN fails). */
+function accepted(step: number, t: number): boolean {
+  return Math.abs(step) <= ACCEPT * t * (1 - t);
+}
+
+/**
+ * One Halley step (`halleyStep`): the new u when the step is accepted, else REJECT + u
+ * clamped (NaN stays NaN).
+ */
+function halley(T: readonly number[], o: number, w: number, u: number): number {
+  const step = halleyStep(T, o, w, u);
+  return accepted(step, (T[o + 9] as number) + (u - step))
     ? u - step
     : REJECT + Math.max(-1, Math.min(1, u - step));
 }
@@ -191,31 +205,58 @@ function halley(T: readonly number[], o: number, w: number, u: number): number {
 const REJECT = 4;
 
 /**
- * The default easing of a curve that is not the identity: inside (0, 1) the cell's node, its
- * cubic guess and one Halley step (a second one when the first is not accepted); every other
- * input (the ends and outside, NaN, the last 2^-20 at either end, flat spots) goes to the
- * safeguarded solve. Nothing is computed before the first call inside (0, 1).
+ * y for every input that the one-step path of `exactEasing` does not answer, from the curve's
+ * control values k and its table T: a second Halley step, else the safeguarded solve (the ends
+ * and outside, NaN, the last 2^-20 at either end, flat spots).
+ */
+function rest(k: readonly number[], T: readonly number[], x: number): number {
+  const y1 = k[1] as number;
+  const y2 = k[3] as number;
+  let t = -1;
+  if (x > TINY && x < 1 - TINY) {
+    const o = HEAD + STRIDE * ((x * CELLS) | 0);
+    const w = x - (T[o] as number);
+    const g = (T[o + 3] as number) + w * ((T[o + 4] as number) + w * (T[o + 5] as number));
+    let u = halley(T, o, w, w * ((T[o + 1] as number) + w * ((T[o + 2] as number) + w * g)));
+    if (u > 2) u = halley(T, o, w, u - REJECT);
+    t = (T[o + 9] as number) + u;
+    if (u < 2) return bernstein(y1, y2, t);
+    t -= REJECT;
+  }
+  return x > 0 && x < 1 ? toFinite(slowSolve(T, x, t)) : extend(k, x);
+}
+
+/**
+ * The default easing of a curve that is not the identity. The closure holds only the common
+ * case, so that an engine can inline it into the caller's loop: inside (2^-20, 1 − 2^-20), the
+ * cell's guess and one Halley step (the arithmetic of `halley`), when that step is accepted.
+ * Everything else goes to `rest`. Nothing is computed before the first call inside (0, 1),
+ * which builds the table (until then T is PENDING, whose NaN fails the acceptance test).
  */
 function exactEasing(k: readonly number[]): EasingFunction {
-  let T = PENDING;
-  return (x: number): number => {
-    for (;;) {
-      let t = -1;
-      if (x > TINY && x < 1 - TINY) {
-        const o = HEAD + STRIDE * ((x * CELLS) | 0);
-        const w = x - (T[o] as number);
-        const g = (T[o + 3] as number) + w * ((T[o + 4] as number) + w * (T[o + 5] as number));
-        let u = halley(T, o, w, w * ((T[o + 1] as number) + w * ((T[o + 2] as number) + w * g)));
-        if (u > 2) u = halley(T, o, w, u - REJECT);
-        t = (T[o + 9] as number) + u;
-        if (u < 2) return bernstein(T[3] as number, T[4] as number, t);
-        t -= REJECT;
-      }
-      if (!(x > 0 && x < 1)) return extend(k, x);
-      if (T !== PENDING) return toFinite(slowSolve(T, x, t));
-      // First call inside (0, 1): build the table and answer as every later call will.
-      T = table(k[0] as number, k[1] as number, k[2] as number, k[3] as number);
+  let table_ = PENDING;
+  const y1 = k[1] as number;
+  const y2 = k[3] as number;
+  // This closure must stay small enough for an engine to inline it into the caller's loop
+  // (V8: 460 bytes of bytecode), so it spells out HEAD = 15, STRIDE = 10, CELLS = 32 and
+  // TINY = 2^-20 (a module constant costs a context load and a TDZ check each), and takes
+  // the step from `halleyStep` and `accepted`, which inline in turn.
+  return function cubicBezierEasing(x: number): number {
+    // A local copy: each read of the captured `let` would be a context load and a TDZ check.
+    const T = table_;
+    if (x > 2 ** -20 && x < 1 - 2 ** -20) {
+      const o = 15 + 10 * ((x * 32) | 0);
+      const w = x - (T[o] as number);
+      const g = (T[o + 3] as number) + w * ((T[o + 4] as number) + w * (T[o + 5] as number));
+      const u = w * ((T[o + 1] as number) + w * ((T[o + 2] as number) + w * g));
+      const step = halleyStep(T, o, w, u);
+      const t = (T[o + 9] as number) + (u - step);
+      if (accepted(step, t)) return bernstein(y1, y2, t);
     }
+    if (T === PENDING && x > 0 && x < 1) table_ = table(k);
+    // The unary plus types the call's result as a double, so that an inlined copy of this
+    // closure does not box the common case's result to merge it with this one.
+    return +rest(k, table_, x);
   };
 }
 
