@@ -455,6 +455,9 @@ export class Channel {
   }
 }
 
+/** @internal The KeyframeEffect fields that hold numbers (made tagged: see the scheduler's `keepClasses`). */
+export const KEYFRAME_NUMBERS: readonly string[] = ['_a', '_b', '_underlying'];
+
 /**
  * A keyframe effect on a plain object (any object with numeric properties, an array, a typed
  * array): Web Animations' `KeyframeEffect` with composite `replace`.

@@ -56,7 +56,7 @@ import type {
 } from '../timing/types';
 import type { Clock } from './clock';
 import type { Effect } from './effect';
-import { KeyframeEffect, type Keyframes } from './keyframes';
+import { KEYFRAME_NUMBERS, KeyframeEffect, type Keyframes } from './keyframes';
 
 /** A tween callback; `this`-free, receives the tween. */
 export type TweenCallback = (tween: Tween) => void;
@@ -191,6 +191,43 @@ function beforeActive(t: NormalizedTiming): number {
 function activeAfter(t: NormalizedTiming): number {
   return Math.max(Math.min(t.delay + t.activeDuration, t.endTime), 0);
 }
+
+/**
+ * Keeps the hidden classes of the create path alive. V8 holds a hidden class only while an
+ * object uses it (or for a few GCs after): when every tween of a burst has been released and a
+ * full GC runs, the Tween and KeyframeEffect classes die, and with them the optimised code of
+ * everything that touched them ("weak objects" deopts: `animate`, `play`, the first sample…)
+ * and its type feedback, so the next burst runs unoptimised and re-learns its field
+ * representations. One idle tween of a private scheduler, made with the first scheduler, keeps
+ * both classes. Each of its number fields holds a non-number once, which makes V8 store that
+ * field tagged for every tween: a small integer or NaN then costs no heap number (a double
+ * field boxes every value in its own HeapNumber), and no later value can change the class.
+ */
+const KEPT: Tween[] = [];
+let keeping = false;
+
+function keepClasses(): void {
+  if (keeping) return;
+  keeping = true; // the private scheduler's own constructor returns at once
+  const home = new Scheduler();
+  const tween = new Tween(home, new KeyframeEffect({ x: 0 }, { x: [0, 1] }, home.normalize(1)), 1);
+  generalize(tween, TWEEN_NUMBERS);
+  generalize(tween._effect, KEYFRAME_NUMBERS);
+  KEPT.push(tween);
+}
+
+/** Stores a non-number into each field once (and puts the value back): the field becomes tagged. */
+function generalize(object: object, keys: readonly string[]): void {
+  const fields = object as Record<string, unknown>;
+  for (const key of keys) {
+    const value = fields[key];
+    fields[key] = null;
+    fields[key] = value;
+  }
+}
+
+/** The Tween fields that hold numbers other than small integers. */
+const TWEEN_NUMBERS: readonly string[] = ['_start', '_hold', '_rate', '_previous'];
 
 /** A tween's rarely used state: its callbacks, their event bits and its `finished` promise. */
 class TweenExtras {
@@ -693,6 +730,7 @@ export class Scheduler {
     this.defaults = options.defaults;
     this._compat = options.compat;
     this._onFrame = (time: number) => this.tick(time);
+    keepClasses();
   }
 
   /** Speed of scheduler time relative to clock time (≥ 0). Changing it never makes time jump. */
