@@ -241,7 +241,7 @@ function exactEasing(k: readonly number[]): EasingFunction {
   // (V8: 460 bytes of bytecode), so it spells out HEAD = 15, STRIDE = 10, CELLS = 32 and
   // TINY = 2^-20 (a module constant costs a context load and a TDZ check each), and takes
   // the step from `halleyStep` and `accepted`, which inline in turn.
-  return function cubicBezierEasing(x: number): number {
+  return (x: number): number => {
     // A local copy: each read of the captured `let` would be a context load and a TDZ check.
     const T = table_;
     if (x > 2 ** -20 && x < 1 - 2 ** -20) {
