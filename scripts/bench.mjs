@@ -2,9 +2,17 @@
 // `npm run bench [-- name…]`: runs every bench/*.bench.ts (or those whose name contains one of
 // the arguments) one after another, each in its own Node process so that one benchmark's JIT
 // state and heap do not colour the next. Each script prints its own table of ratios.
+//
+// Each script is first bundled by esbuild (the peers stay external) next to its source, so that
+// its relative paths hold, and run as plain JavaScript. Not through tsx: tsx compiles with
+// esbuild's keepNames, which wraps every named function expression in a `__name(fn, "name")`
+// call, i.e. an Object.defineProperty each time such a closure is created (≈ 0.3–0.4 µs). No
+// bundler does that to a user's build, and it made construction look 5–10× slower than it is
+// (cubicBezier's chromium mode: ≈ 900 ns through tsx, ≈ 130 ns as built).
 import { spawnSync } from 'node:child_process';
-import { readdirSync } from 'node:fs';
+import { readdirSync, rmSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
+import { build } from 'esbuild';
 
 const dir = fileURLToPath(new URL('../bench/', import.meta.url));
 const filters = process.argv.slice(2);
@@ -15,9 +23,23 @@ const files = readdirSync(dir)
 let failed = 0;
 for (const file of files) {
   console.log(`\n=== bench/${file} ===`);
-  const run = spawnSync(process.execPath, ['--expose-gc', '--import', 'tsx', `${dir}${file}`], {
-    stdio: 'inherit',
+  const outfile = `${dir}${file.replace(/\.ts$/, '.bundle.mjs')}`;
+  await build({
+    entryPoints: [`${dir}${file}`],
+    outfile,
+    bundle: true,
+    packages: 'external',
+    platform: 'node',
+    format: 'esm',
+    target: 'node20',
+    sourcemap: 'inline',
+    logLevel: 'warning',
   });
-  if (run.status !== 0) failed++;
+  try {
+    const run = spawnSync(process.execPath, ['--expose-gc', outfile], { stdio: 'inherit' });
+    if (run.status !== 0) failed++;
+  } finally {
+    rmSync(outfile, { force: true });
+  }
 }
 process.exit(failed === 0 ? 0 : 1);
