@@ -169,15 +169,29 @@ function slowSolve(T: readonly number[], x: number, t: number): number {
 }
 
 /**
+ * Cell o's quintic guess of u = t − t_k at w = x − X: w·(g1 + w·g2 + w²·(g3 + w·g4 + w²·g5)),
+ * in Estrin's order (a shorter dependency chain than Horner's: ≈ 8 % off a call).
+ */
+function guess(T: readonly number[], o: number, w: number): number {
+  const w2 = w * w;
+  return (
+    w *
+    ((T[o + 1] as number) +
+      w * (T[o + 2] as number) +
+      w2 * ((T[o + 3] as number) + w * (T[o + 4] as number) + w2 * (T[o + 5] as number)))
+  );
+}
+
+/**
  * The Halley step from t_k + u on x(t_k + u) = x in cell o's Taylor form, w = x − X:
- * r = (X + Xlo − x) + u·(p1 + u·(p2 + u·a)), d = r', q = r''/2, step = r·d/(d² − r·q).
+ * r = (X + Xlo − x) + u·p1 + u²·(p2 + u·a), d = r', q = r''/2, step = r·d/(d² − r·q).
  */
 function halleyStep(T: readonly number[], o: number, w: number, u: number): number {
   const a = T[0] as number;
   const p1 = T[o + 6] as number;
   const p2 = T[o + 7] as number;
   const q = p2 + 3 * a * u;
-  const r = (T[o + 8] as number) - w + u * (p1 + u * (p2 + u * a));
+  const r = (T[o + 8] as number) - w + u * p1 + u * u * (p2 + u * a);
   const d = p1 + u * (p2 + q);
   return (r * d) / (d * d - r * q);
 }
@@ -216,8 +230,7 @@ function rest(k: readonly number[], T: readonly number[], x: number): number {
   if (x > TINY && x < 1 - TINY) {
     const o = HEAD + STRIDE * ((x * CELLS) | 0);
     const w = x - (T[o] as number);
-    const g = (T[o + 3] as number) + w * ((T[o + 4] as number) + w * (T[o + 5] as number));
-    let u = halley(T, o, w, w * ((T[o + 1] as number) + w * ((T[o + 2] as number) + w * g)));
+    let u = halley(T, o, w, guess(T, o, w));
     if (u > 2) u = halley(T, o, w, u - REJECT);
     t = (T[o + 9] as number) + u;
     if (u < 2) return bernstein(y1, y2, t);
@@ -240,15 +253,14 @@ function exactEasing(k: readonly number[]): EasingFunction {
   // This closure must stay small enough for an engine to inline it into the caller's loop
   // (V8: 460 bytes of bytecode), so it spells out HEAD = 15, STRIDE = 10, CELLS = 32 and
   // TINY = 2^-20 (a module constant costs a context load and a TDZ check each), and takes
-  // the step from `halleyStep` and `accepted`, which inline in turn.
+  // the guess and the step from `guess`, `halleyStep` and `accepted`, which inline in turn.
   return (x: number): number => {
     // A local copy: each read of the captured `let` would be a context load and a TDZ check.
     const T = table_;
     if (x > 2 ** -20 && x < 1 - 2 ** -20) {
       const o = 15 + 10 * ((x * 32) | 0);
       const w = x - (T[o] as number);
-      const g = (T[o + 3] as number) + w * ((T[o + 4] as number) + w * (T[o + 5] as number));
-      const u = w * ((T[o + 1] as number) + w * ((T[o + 2] as number) + w * g));
+      const u = guess(T, o, w);
       const step = halleyStep(T, o, w, u);
       const t = (T[o + 9] as number) + (u - step);
       if (accepted(step, t)) return bernstein(y1, y2, t);

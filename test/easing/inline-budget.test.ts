@@ -48,13 +48,14 @@ describe('cubicBezier hot closure', () => {
         ['--allow-natives-syntax', '--trace-turbo-inlining', out],
         { encoding: 'utf8', maxBuffer: 1 << 26 },
       );
-      // Into hotLoop: the anonymous easing closure and the three helpers it calls.
+      // Into hotLoop: the anonymous easing closure and the four helpers it calls.
       const into = trace
         .split('\n')
         .filter((line) => /^Inlining .* into .*<SharedFunctionInfo hotLoop>/.test(line))
         .map((line) => /\{0x[0-9a-f]+ <SharedFunctionInfo ?([^>]*)>\} into/.exec(line)?.[1]);
       expect(into).toContain('');
-      for (const helper of ['halleyStep', 'accepted', 'bernstein']) expect(into).toContain(helper);
+      for (const helper of ['guess', 'halleyStep', 'accepted', 'bernstein'])
+        expect(into).toContain(helper);
       expect(trace).not.toMatch(/Cannot consider .* for inlining \(reason: 5\)/);
     } finally {
       rmSync(dir, { recursive: true, force: true });
