@@ -494,7 +494,7 @@ function solveInflection(T: readonly number[], x: number): number {
  * residual around a flat inflection. y(t) is evaluated in Bernstein form. Contract, measured
  * against a correctly rounded reference (test/easing/cubic-bezier.test.ts): max |error in y|
  * ≤ 1e-14 for uniform x (measured 4.8e-15 over 10^6 pairs), ≤ 1e-12 within 2^-12 of the ends
- * (3.2e-14), ≤ 1e-11 on degenerate curves (3.3e-16). Exactly 0 at x = 0 and 1 at x = 1;
+ * (3.1e-14), ≤ 1e-11 on degenerate curves (3.3e-16). Exactly 0 at x = 0 and 1 at x = 1;
  * non-decreasing wherever the curve is (to within an ulp at ulp spacing); NaN in gives NaN
  * out; always finite for finite x; the value does not depend on earlier calls.
  *
