@@ -149,26 +149,6 @@ function table(k: readonly number[]): number[] {
 }
 
 /**
- * y for x in (0, 1) when the table's one-step answer was not accepted (t is that step's
- * result, or −1): the flat-inflection solve, else the safeguarded solve from the nearer end.
- */
-function slowSolve(T: readonly number[], x: number, t: number): number {
-  const y1 = T[3] as number;
-  const y2 = T[4] as number;
-  if (Math.abs(x - (T[9] as number)) <= (T[14] as number)) {
-    return bernstein(y1, y2, (T[8] as number) + solveInflection(T, x));
-  }
-  return x <= 0.5
-    ? bernstein(y1, y2, solvePoly(T[0] as number, T[1] as number, T[2] as number, x, t))
-    : 1 -
-        bernstein(
-          1 - y2,
-          1 - y1,
-          solvePoly(T[5] as number, T[6] as number, T[7] as number, 1 - x, 1 - t),
-        );
-}
-
-/**
  * Cell o's quintic guess of u = t − t_k at w = x − X: w·(g1 + w·g2 + w²·(g3 + w·g4 + w²·g5)),
  * in Estrin's order (a shorter dependency chain than Horner's: ≈ 8 % off a call).
  */
@@ -220,12 +200,33 @@ const REJECT = 4;
 
 /**
  * y for every input that the one-step path of `exactEasing` does not answer, from the curve's
- * control values k and its table T: a second Halley step, else the safeguarded solve (the ends
- * and outside, NaN, the last 2^-20 at either end, flat spots).
+ * control values k and its table T:
+ * - at the ends and outside [0, 1], the end-tangent lines (NaN for NaN);
+ * - inside, a second Halley step when the first was not accepted;
+ * - else the flat-inflection solve, or the safeguarded solve from the nearer end.
+ *
+ * One function on purpose, and it must stay above V8's inlining limit of 460 bytes of bytecode
+ * (it is 602): inlined into the easing closure it would take most of V8's cumulative budget
+ * (920 bytes) after a burst of such inputs (a tween sampling 0 and 1), and the closure's own
+ * helpers (`bernstein`) would then be left as real calls everywhere, ≈ 2× slower per call.
+ * `test/easing/inline-budget.test.ts` checks both.
  */
 function rest(k: readonly number[], T: readonly number[], x: number): number {
+  const x1 = k[0] as number;
   const y1 = k[1] as number;
+  const x2 = k[2] as number;
   const y2 = k[3] as number;
+  if (!(x > 0 && x < 1)) {
+    if (x <= 0) {
+      const g = toFinite(gradient(x1, y1, x2, y2));
+      return x === 0 || g === 0 ? 0 : toFinite(0 + g * x);
+    }
+    if (x >= 1) {
+      const g = toFinite(gradient(1 - x2, 1 - y2, 1 - x1, 1 - y1));
+      return x === 1 || g === 0 ? 1 : toFinite(1 + g * (x - 1));
+    }
+    return x;
+  }
   let t = -1;
   if (x > TINY && x < 1 - TINY) {
     const o = HEAD + STRIDE * ((x * CELLS) | 0);
@@ -236,7 +237,20 @@ function rest(k: readonly number[], T: readonly number[], x: number): number {
     if (u < 2) return bernstein(y1, y2, t);
     t -= REJECT;
   }
-  return x > 0 && x < 1 ? toFinite(slowSolve(T, x, t)) : extend(k, x);
+  // The step was not accepted (t is its result, or −1).
+  if (Math.abs(x - (T[9] as number)) <= (T[14] as number)) {
+    return toFinite(bernstein(y1, y2, (T[8] as number) + solveInflection(T, x)));
+  }
+  return toFinite(
+    x <= 0.5
+      ? bernstein(y1, y2, solvePoly(T[0] as number, T[1] as number, T[2] as number, x, t))
+      : 1 -
+          bernstein(
+            1 - y2,
+            1 - y1,
+            solvePoly(T[5] as number, T[6] as number, T[7] as number, 1 - x, 1 - t),
+          ),
+  );
 }
 
 /**
@@ -272,22 +286,6 @@ function exactEasing(k: readonly number[]): EasingFunction {
   };
 }
 
-/** The easing at x outside (0, 1) (and at the ends): the end-tangent lines, NaN for NaN. */
-function extend(k: readonly number[], x: number): number {
-  const x1 = k[0] as number;
-  const y1 = k[1] as number;
-  const x2 = k[2] as number;
-  const y2 = k[3] as number;
-  if (x <= 0) {
-    const g = toFinite(gradient(x1, y1, x2, y2));
-    return x === 0 || g === 0 ? 0 : toFinite(0 + g * x);
-  }
-  if (x >= 1) {
-    const g = toFinite(gradient(1 - x2, 1 - y2, 1 - x1, 1 - y1));
-    return x === 1 || g === 0 ? 1 : toFinite(1 + g * (x - 1));
-  }
-  return x;
-}
 // ------------------------------------------------------------------ the flat inflection
 // Error-free transforms (Dekker/Knuth; JS has no FMA), used only when the table is built, for
 // the curves whose x'(t) nearly vanishes at an interior inflection point.

@@ -13,15 +13,28 @@ import { join } from 'node:path';
 import { build } from 'esbuild';
 import { describe, expect, it } from 'vitest';
 
-// V8 natives syntax (%…) is appended after bundling: esbuild does not parse it.
+// V8 natives syntax (%…) is appended after bundling: esbuild does not parse it. First a burst of
+// inputs that all take the slow path (0 and 1, as a tween's first and last frames give), so that
+// its call is the hottest call the closure has seen; then a loop over inputs inside (0, 1).
 const DRIVER = `const { cubicBezier } = casteljau;
+function endsLoop(f, xs) {
+  let s = 0;
+  for (let i = 0; i < xs.length; i++) s += f(xs[i]);
+  return s;
+}
 function hotLoop(f, xs) {
   let s = 0;
   for (let i = 0; i < xs.length; i++) s += f(xs[i]);
   return s;
 }
 const f = cubicBezier(0.25, 0.1, 0.25, 1);
+const ends = Float64Array.from({ length: 1000 }, (_, i) => i & 1);
 const xs = Float64Array.from({ length: 1000 }, (_, i) => (i + 0.5) / 1000);
+%PrepareFunctionForOptimization(endsLoop);
+endsLoop(f, xs);
+for (let i = 0; i < 100; i++) endsLoop(f, ends);
+%OptimizeFunctionOnNextCall(endsLoop);
+endsLoop(f, ends);
 %PrepareFunctionForOptimization(hotLoop);
 hotLoop(f, xs);
 hotLoop(f, xs);
@@ -30,7 +43,7 @@ console.log(hotLoop(f, xs));
 `;
 
 describe('cubicBezier hot closure', () => {
-  it('is inlined by V8 into a loop that calls it', async () => {
+  it('is inlined by V8 into a loop that calls it, with its helpers, after a burst of slow inputs', async () => {
     const dir = mkdtempSync(join(tmpdir(), 'casteljau-inline-'));
     try {
       const bundle = await build({
@@ -56,7 +69,9 @@ describe('cubicBezier hot closure', () => {
       expect(into).toContain('');
       for (const helper of ['guess', 'halleyStep', 'accepted', 'bernstein'])
         expect(into).toContain(helper);
-      expect(trace).not.toMatch(/Cannot consider .* for inlining \(reason: 5\)/);
+      // The slow path stays a call: it is over the 460-byte limit, so it cannot take the
+      // cumulative budget that the helpers above need.
+      expect(into).not.toContain('rest');
     } finally {
       rmSync(dir, { recursive: true, force: true });
     }
