@@ -4,7 +4,7 @@
 import { rangeError } from '../internal/assert';
 import { GL4 } from '../internal/quadrature';
 import { unitTangentFlat } from './derivative';
-import { type Flat, toFlat } from './flat';
+import { doubles, type Flat, toFlat } from './flat';
 import { evalFlat, zeros } from './kernel';
 import { speedAt, speedBreaks } from './speed';
 import type { AccuracyOptions, BezierPath, Curve, Mutable, Point } from './types';
@@ -333,9 +333,12 @@ function hermiteMid(nd: number[], a: number, b: number, W: number): number {
 /**
  * Distance, in units of an interval's dt, that every complex zero of P = |B′|² must keep from the
  * interval: beyond the nearest zero the speed's and the inverse's series diverge, and within a
- * few dt of one the Hermite rules' error need not peak at the middle, where it is checked.
+ * few dt of one the Hermite rules' error need not peak at the middle, where it is checked. At
+ * 1.5, 2 of 6000 random 2D cubics (collapsed handles, a zero beyond the interval's end and off
+ * the axis) had an interval pass at 1.504 widths with its error peaking off the middle, at
+ * 2.3e-8 and 2.8e-8·L; at 1.75 the worst of the same sweep is 5.4e-9·L, for 3 % more intervals.
  */
-const REACH = 1.5;
+const REACH = 1.75;
 
 /** The zeros of g = x′ + iy′ on the current (2D, degree ≤ 3) segment (see `loadRoots`). */
 const rootRe = /*#__PURE__*/ zeros(2);
@@ -568,11 +571,23 @@ function gl4(f: Flat, i: number, a: number, b: number): number {
 }
 
 /**
+ * ∫ₐᵇ |B′| by 4-point Gauss–Legendre on both halves of [a, b]: what queries inside an interval
+ * use. The build accepts an interval when the halves agree with the whole, which bounds the
+ * whole's error at the interval's end only; inside, that error can peak higher (1.9e-8·L seen
+ * on a collapsed handle whose error crossed zero at the end). The halves are about 256× closer.
+ */
+function gl4Halves(f: Flat, i: number, a: number, b: number): number {
+  const m = 0.5 * (a + b);
+  return gl4(f, i, a, m) + gl4(f, i, m, b);
+}
+
+/**
  * Builds, once, a constant-speed parameterization of a Bézier curve (any degree) or a path.
  *
  * Method: a segment whose speed may vanish is cut where its speed is stationary (cusps and
- * collapsed handles land on interval boundaries, as do segment joins; see `pieces`), and each
- * piece is halved adaptively. At every
+ * collapsed handles land on interval boundaries, as do segment joins; see `pieces`); a 2D cubic
+ * whose speed keeps clear of zero starts from a grid of intervals sized from the zeros of |B′|²
+ * (`reachGrid`); each piece is then halved adaptively. At every
  * interval end (a node) the speed's Taylor coefficients to fifth order come from the hodograph
  * (a square-root series), and from them those of the inverse t(s) (series reversion). Between
  * two nodes the length is the two-point Hermite rule on the speed data (exact for degree 11)
@@ -583,7 +598,7 @@ function gl4(f: Flat, i: number, a: number, b: number): number {
  * whole (the inverse's error peaks there), and (3) no complex zero of |B′|² comes near the
  * interval (beyond it the series diverge; near it the error need not peak at the middle): on a
  * 2D curve of degree ≤ 3 the zeros are found once per segment in closed form and must keep
- * 1.5·dt from the interval (`reaches`), elsewhere a coefficient bound must rule out any within
+ * 1.75·dt from the interval (`reaches`), elsewhere a coefficient bound must rule out any within
  * dt of either end (`cauchyReaches`, which passes less often); within 64× on (2), the two halves
  * are accepted unchecked (halving divides the error by about 4096).
  * No quadrature sums and no iterative root finding: each node costs one square root. `pointAt` then costs
@@ -605,8 +620,8 @@ export function arcLength<P extends Point>(
 ): ArcLength<P> {
   const accuracy = readAccuracy('arcLength', options, DEFAULT_ARC_ACCURACY);
   const f = toFlat('arcLength', 'input', input);
-  const segS = zeros(f.count + 1);
-  const segFirst = zeros(f.count + 1);
+  const segS = doubles(f.count + 1);
+  const segFirst = doubles(f.count + 1);
   const r: Refiner = { f, i: 0, relTol: 0.5 * accuracy, invTol: 0, n: 0, top: 2 * NODE };
   let total = 0;
   for (let i = 0; i < f.count; i++) {
@@ -614,14 +629,15 @@ export function arcLength<P extends Point>(
     segFirst[i] = r.n;
     loadSegment(f, i);
     loadRoots(f.dim);
-    const nb = pieces(f, i);
-    if (nodes.length < NODE * (nb + MAX_DEPTH + 2)) nodes = zeros(NODE * (nb + MAX_DEPTH + 2));
-    const nd = nodes;
-    for (let k = 0; k < nb; k++) node(brk[k], nd, NODE * k);
+    let nb = pieces(f, i);
     // A rough segment length for the inverse tolerance (Gauss–Legendre: the Hermite rule over a
     // whole piece can be far off where the Taylor data do not reach across it).
     let rough = 0;
     for (let k = 0; k + 1 < nb; k++) rough += gl4(f, i, brk[k], brk[k + 1]);
+    if (nb === 2 && rootsClear()) nb = reachGrid();
+    if (nodes.length < NODE * (nb + MAX_DEPTH + 2)) nodes = zeros(NODE * (nb + MAX_DEPTH + 2));
+    const nd = nodes;
+    for (let k = 0; k < nb; k++) node(brk[k], nd, NODE * k);
     r.i = i;
     r.invTol = 0.5 * accuracy * rough;
     r.top = NODE * nb;
@@ -643,6 +659,62 @@ function pieceLength(f: Flat, i: number, a: number): number {
   const dt = nd[b] - nd[a];
   if (W > 0 && nd[a + 1] * dt > ZERO_SPEED * W && nd[b + 1] * dt > ZERO_SPEED * W) return W;
   return gl4(f, i, nd[a], nd[b]);
+}
+
+/**
+ * Reach of the intervals `reachGrid` lays out, wider than REACH: halving rarely lands an interval
+ * at the limit of the reach test, but a grid would put every interval there, where the middle
+ * check is least reliable (at 0.95 of the limit of a 1.5 reach, an interval's error peaked off
+ * the middle at 1.25e-8·L).
+ */
+const GRID_REACH = 2;
+
+/**
+ * The widest d ≤ 1 for which every known zero of P keeps more than R·d from [t, t + d]: for a
+ * zero x + iy with u = x − t, |y| = b, that is √(u² + b²)/R when u ≤ 0, b/R when b > R·u
+ * (the zero is then over the interval), else the root of (u − d)² + b² = R²d²,
+ * d = (√(R²u² + (R² − 1)b²) − u)/(R² − 1).
+ */
+function reachWidth(t: number, R: number): number {
+  const R2 = R * R - 1;
+  let d = 1;
+  for (let j = 0; j < rootCount; j++) {
+    const u = rootRe[j] - t;
+    const b = Math.abs(rootIm[j]);
+    const dj =
+      u <= 0
+        ? Math.sqrt(u * u + b * b) / R
+        : b > R * u
+          ? b / R
+          : (Math.sqrt(R * R * u * u + R2 * b * b) - u) / R2;
+    if (dj < d) d = dj;
+  }
+  return d;
+}
+
+/**
+ * Replaces the single piece [0, 1] in `brk` by a grid of intervals each within GRID_REACH of
+ * the known zeros (the last two share what is left), and returns its size: the adaptive halving
+ * then starts at intervals that can pass, instead of halving down to them from [0, 1] one
+ * check (one node) at a time. Called only when every zero keeps CLEAR from [0, 1], so each step
+ * is at least about CLEAR/GRID_REACH.
+ */
+function reachGrid(): number {
+  const g = brk;
+  let n = 1;
+  let t = 0;
+  for (;;) {
+    const d = reachWidth(t, GRID_REACH);
+    const rest = 1 - t;
+    if (rest <= d) break;
+    t += Math.min(d, 0.5 * rest);
+    if (n === g.length) g.push(t);
+    else g[n] = t;
+    n++;
+  }
+  if (n === g.length) g.push(1);
+  else g[n] = 1;
+  return n + 1;
 }
 
 /** Piece boundaries of the current segment (see `pieces`). */
@@ -772,7 +844,7 @@ class ArcTable<P extends Point> implements ArcLength<P> {
     this.#segFirst = segFirst;
     // Bucket k holds the interval containing s = k·L/G: a lookup is one multiply and a short walk.
     const G = Math.max(N, 1);
-    const bucket = zeros(G);
+    const bucket = doubles(G);
     for (let k = 0, i = 0; k < G; k++) {
       const s = (k * L) / G;
       while (i + 1 < N && tab[ROW * i + ROW] <= s) i++;
@@ -839,7 +911,7 @@ class ArcTable<P extends Point> implements ArcLength<P> {
     const m = Math.max(f.deg[si] - 1, 0);
     const ho = f.hoff[si];
     for (let it = 0; it < 60; it++) {
-      const e = s0 + gl4(f, si, t0, t) - s;
+      const e = s0 + gl4Halves(f, si, t0, t) - s;
       if (e <= tol && e >= -tol) return t;
       if (e > 0) hi = t;
       else lo = t;
@@ -879,7 +951,7 @@ class ArcTable<P extends Point> implements ArcLength<P> {
       else hi = mid - 1;
     }
     const t0 = tab[ROW * lo + 2];
-    return tab[ROW * lo] + gl4(this.#f, si, t0, Math.max(lt, t0));
+    return tab[ROW * lo] + gl4Halves(this.#f, si, t0, Math.max(lt, t0));
   }
 
   pointAt(s: number, out?: Mutable<P>): P {

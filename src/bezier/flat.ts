@@ -35,7 +35,7 @@ export function isPath(value: unknown): value is BezierPath {
 const ZERO = /*#__PURE__*/ zeros(256);
 
 /** n zeros as packed doubles, like `zeros` but allocated faster (a literal or a slice). */
-function doubles(n: number): number[] {
+export function doubles(n: number): number[] {
   if (n === 1) {
     const a = [0.5];
     a[0] = 0;

@@ -164,6 +164,42 @@ describe('arcLength on random curves (default accuracy)', () => {
     }
   });
 
+  it('2D cubics that fooled the middle check at a reach of 1.5, or the quadrature inside a Newton interval, stay within 1e-8·L', () => {
+    // Found by sweeps of 6000 random 2D cubics (seeds 3–8): the first three at 1.4e-8 to 2.8e-8·L
+    // (an interval passed at 1.504 widths from a zero beyond its end, its error peaking off the
+    // middle); the fourth at 1.9e-8·L inside a zero-speed interval, where one Gauss–Legendre rule
+    // over [t₀, t] had its error cross zero at the interval's end (the build checks only there).
+    const cubics: Point2[][] = [
+      [
+        { x: 25.844, y: -42.58 },
+        { x: -44.532, y: -43.466 },
+        { x: 6.985, y: -11.423 },
+        { x: 6.985, y: -11.423 },
+      ],
+      [
+        { x: 67.653, y: 36.72 },
+        { x: -45.282, y: -57.365 },
+        { x: 25.391, y: -51.217 },
+        { x: 25.391, y: -51.217 },
+      ],
+      [
+        { x: -85.413, y: 70.913 },
+        { x: 29.964, y: 5.129 },
+        { x: -0.271, y: 42.831 },
+        { x: 63.723, y: -13.868 },
+      ],
+      [
+        { x: 62.951, y: 14.474 },
+        { x: 62.951, y: 14.474 },
+        { x: 94.62, y: 81.646 },
+        { x: 24.686, y: 90.71 },
+      ],
+    ];
+    for (const [k, c] of cubics.entries()) {
+      within(alongError(c), 0, 1e-8, `cubic ${k} along-path error / L`);
+    }
+  });
+
   it('a cusp is an interval boundary: tAt(sAt(t_cusp)) = t_cusp', () => {
     const table = arcLength(cusp);
     within(table.tAt(table.sAt(0.5)), 0.5, 1e-12, 'cusp parameter');
