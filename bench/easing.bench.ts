@@ -21,6 +21,7 @@ import { CustomEase } from 'gsap/CustomEase';
 import { cubicBezier as motionCubicBezier } from 'motion';
 import { cubicBezier as popmotionCubicBezier } from 'popmotion';
 import { cubicBezier, unregisteredCubicBezier } from '../src/easing/cubic-bezier';
+import { parseEasing } from '../src/easing/parse';
 import { referenceCubicBezier } from '../test/support/reference-bezier';
 
 gsap.registerPlugin(CustomEase);
@@ -272,3 +273,40 @@ for (const r of rows) {
     `| ${r.name} | ${f1(r.hot)} | ${fr(r.hot, base.hot)} | ${f1(r.many)} | ${fr(r.many, base.many)} | ${f1(r.build)} | ${fr(r.build, base.build)} | ${f1(r.first)} | ${fr(r.first, base.first)} | ${fe(r.errHot)} | ${fe(r.errMany)} |`,
   );
 }
+
+// ------------------------------------------------------------------ (d) parseEasing
+// casteljau alone (no peer parses CSS easing text): a new text each call (the real parse, a
+// miss in the shared-easing cache) and one text over and over (a hit), each followed by one
+// call of the easing, as a tween runtime does with a timing dictionary's `easing` string.
+const TEXTS = 4096;
+const fresh = Array.from(
+  { length: TEXTS },
+  (_, i) => `cubic-bezier(${(i % 97) / 97}, ${i / TEXTS}, ${(i % 89) / 89}, 1.${i})`,
+);
+const kinds = [
+  'ease-out',
+  'cubic-bezier(0.2, 0, 0, 1)',
+  'steps(4, jump-end)',
+  'linear(0, 0.25 25%, 1)',
+];
+const parseRows: string[] = [];
+for (const [label, texts] of [
+  ['new text each call (cubic-bezier)', fresh],
+  ...kinds.map((k) => [`same text: ${k}`, new Array<string>(TEXTS).fill(k)] as const),
+] as const) {
+  const loop = new Function(
+    'parse',
+    'texts',
+    `// ${label}\nlet s = 0; for (let i = 0; i < texts.length; i++) s += parse(texts[i])(0.37); return s;`,
+  ) as (parse: (text: string) => Easing, texts: readonly string[]) => number;
+  loop(parseEasing, texts);
+  const times: number[] = [];
+  for (let r = 0; r < ROUNDS; r++) {
+    const t = now();
+    if (Number.isNaN(loop(parseEasing, texts))) console.log('(NaN)');
+    times.push(((now() - t) * 1e6) / texts.length);
+  }
+  parseRows.push(`| ${label} | ${f1(median(times))} |`);
+}
+console.log('\n| (d) parseEasing + one call | ns |\n|---|---|');
+for (const row of parseRows) console.log(row);

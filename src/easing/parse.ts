@@ -198,7 +198,9 @@ function parse(text: string, options: CompatOptions | undefined): BeforeFlagEasi
  * cubic-bezier x values must be in [0, 1] even from calc() (Chromium rejects
  * `cubic-bezier(calc(1.5), …)`, where WPT expects a clamp); `linear()` needs two stops.
  *
- * The result is described for `serializeEasing` and has its derivative registered. With
+ * The result is described for `serializeEasing` and has its derivative registered. Equal texts
+ * give the same function (per mode; the last 64 texts are kept), so that an animation library
+ * that parses one string per animation shares one easing and its solver state. With
  * `options.compat = 'chromium'` the cubic-bezier and linear() functions use Chromium's own
  * arithmetic (bit-identical outputs); steps() and the keywords `linear`, `step-*` are identical
  * in both modes.
@@ -210,7 +212,35 @@ function parse(text: string, options: CompatOptions | undefined): BeforeFlagEasi
 export function parseEasing(text: string, options?: CompatOptions): BeforeFlagEasingFunction {
   if (typeof text !== 'string') typeError(FN, 'text', 'a string', text);
   compatMode(FN, options);
-  return parse(text, options);
+  return parseShared(text, options);
+}
+
+/** How many texts each mode's cache of parsed easings keeps before it starts over. */
+const SHARED_LIMIT = 64;
+/** Parsed easings by text: default mode, chromium mode. */
+const shared = [
+  /* @__PURE__ */ new Map<string, BeforeFlagEasingFunction>(),
+  /* @__PURE__ */ new Map<string, BeforeFlagEasingFunction>(),
+];
+
+/**
+ * `parse`, sharing one easing between equal texts in one mode. An easing is immutable, so this
+ * is invisible except by identity, and it shares the cubic-bezier table built on the first
+ * call too: a tween runtime parses the same few strings for every animation. The cache is
+ * cleared when it holds SHARED_LIMIT texts; a text that fails to parse is not kept.
+ */
+function parseShared(text: string, options: CompatOptions | undefined): BeforeFlagEasingFunction {
+  const cache = shared[options?.compat === 'chromium' ? 1 : 0] as Map<
+    string,
+    BeforeFlagEasingFunction
+  >;
+  let easing = cache.get(text);
+  if (easing === undefined) {
+    easing = parse(text, options);
+    if (cache.size >= SHARED_LIMIT) cache.clear();
+    cache.set(text, easing);
+  }
+  return easing;
 }
 
 /**
@@ -224,7 +254,7 @@ export function tryParseEasing(
   if (typeof text !== 'string') return undefined;
   compatMode(FN, options);
   try {
-    return parse(text, options);
+    return parseShared(text, options);
   } catch (error) {
     if (error instanceof SyntaxError) return undefined;
     throw error;

@@ -194,6 +194,31 @@ describe('parseEasing', () => {
     expect(tryParseEasing('ease-in')).toBeDefined();
   });
 
+  it('gives one function per text and mode, and keeps no failures', () => {
+    const text = 'cubic-bezier(0.2, 0.7, 0.4, 1)';
+    const a = parseEasing(text);
+    expect(parseEasing(text)).toBe(a);
+    expect(tryParseEasing(text)).toBe(a);
+    const chromium = parseEasing(text, { compat: 'chromium' });
+    expect(chromium).not.toBe(a);
+    expect(parseEasing(text, { compat: 'chromium' })).toBe(chromium);
+    // Equal easings written differently are different texts, and still describe one easing.
+    const b = parseEasing('CUBIC-BEZIER(.2, .7, .4, 1)');
+    expect(b).not.toBe(a);
+    expect(describeEasing(b)).toEqual(describeEasing(a));
+    expect(b(0.3)).toBe(a(0.3));
+    // A failure is thrown again (with its message) every time.
+    for (let i = 0; i < 2; i++) expect(() => parseEasing('steps(0)')).toThrow(SyntaxError);
+    // Past its limit the cache starts over; every answer stays right.
+    for (let n = 1; n <= 200; n++) {
+      const f = parseEasing(`steps(${n})`);
+      expect(f(0.999)).toBe(Math.floor(0.999 * n) / n);
+    }
+    const again = parseEasing(text);
+    expect(again(0.3)).toBe(a(0.3));
+    expect(describeEasing(again)).toEqual(describeEasing(a));
+  });
+
   it('rejects non-strings and bad options with TypeError/RangeError', () => {
     expect(() => parseEasing(42 as unknown as string)).toThrow(
       new TypeError('parseEasing: text must be a string, got 42'),
