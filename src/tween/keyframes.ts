@@ -215,7 +215,7 @@ function perProperty(
  * The key of the form `{ key: [a, b] }` (one own property, two finite numbers), else undefined.
  * The names `offset`, `easing`, `composite`, `from` and `to` take the general path.
  */
-function pairKey(keyframes: Keyframes): string | undefined {
+export function pairKey(keyframes: Keyframes): string | undefined {
   const record = plainRecord(keyframes);
   if (record === undefined) return undefined;
   let found: string | undefined;
@@ -455,6 +455,23 @@ export class Channel {
   }
 }
 
+/**
+ * @internal The KeyframeEffect of `{ key: [a, b] }` with `underlying` as its captured value
+ * (undefined: not captured yet): the effect of a tween `animate` made without one.
+ */
+export function inlineEffect(
+  target: object,
+  timing: NormalizedTiming,
+  key: string,
+  a: number,
+  b: number,
+  underlying: number | undefined,
+): KeyframeEffect {
+  const effect = new KeyframeEffect(target, { [key]: [a, b] }, timing);
+  if (underlying !== undefined) effect._capturedAs(underlying);
+  return effect;
+}
+
 /** @internal The KeyframeEffect fields that hold numbers (made tagged: see the scheduler's `keepClasses`). */
 export const KEYFRAME_NUMBERS: readonly string[] = ['_a', '_b', '_underlying'];
 
@@ -513,6 +530,12 @@ export class KeyframeEffect implements Effect {
     }
     const record = target as Record<string, unknown>;
     this._channels = this.simpleForm(keyframes) ?? this.general(keyframes, record);
+  }
+
+  /** @internal The inline form's underlying value was captured elsewhere (see `inlineEffect`). */
+  _capturedAs(underlying: number): void {
+    this._underlying = underlying;
+    this._captured = true;
   }
 
   /** @internal One Channel per property (built on first use for the inline form). */

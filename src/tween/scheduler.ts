@@ -56,7 +56,14 @@ import type {
 } from '../timing/types';
 import type { Clock } from './clock';
 import type { Effect } from './effect';
-import { KEYFRAME_NUMBERS, KeyframeEffect, type Keyframes } from './keyframes';
+import { lerp } from './interpolate';
+import {
+  inlineEffect,
+  KEYFRAME_NUMBERS,
+  KeyframeEffect,
+  type Keyframes,
+  pairKey,
+} from './keyframes';
 
 /** A tween callback; `this`-free, receives the tween. */
 export type TweenCallback = (tween: Tween) => void;
@@ -155,8 +162,22 @@ const STRIDE = 12;
 const PLAIN_ROW = 1 << 8;
 /** A plain row whose last sampled iteration is 0: its sample takes the plain path. */
 const PLAIN = 1 << 9;
+/**
+ * The row of an inline tween (`animate`) not yet sampled: its first sample resolves its pending
+ * play right there (the full path's `_resolvePending`) and goes on in the fast path.
+ */
+const PENDING = 1 << 10;
 
-const DIRECTION_CODE = { normal: 0, reverse: 1, alternate: 2, 'alternate-reverse': 3 } as const;
+/** The row's direction code: normal 0, reverse 1, alternate 2, alternate-reverse 3. */
+function directionCode(direction: NormalizedTiming['direction']): number {
+  return direction === 'normal'
+    ? 0
+    : direction === 'reverse'
+      ? 1
+      : direction === 'alternate'
+        ? 2
+        : 3;
+}
 
 function abortError(): Error {
   const message = 'Tween.cancel: the tween was cancelled';
@@ -210,24 +231,28 @@ function keepClasses(): void {
   if (keeping) return;
   keeping = true; // the private scheduler's own constructor returns at once
   const home = new Scheduler();
-  const tween = new Tween(home, new KeyframeEffect({ x: 0 }, { x: [0, 1] }, home.normalize(1)), 1);
+  const effect = new KeyframeEffect({ x: 0 }, { x: [0, 1] }, home.normalize(1));
+  const tween = new Tween(home, effect, 1);
   generalize(tween, TWEEN_NUMBERS);
-  generalize(tween._effect, KEYFRAME_NUMBERS);
+  generalize(effect, KEYFRAME_NUMBERS);
   KEPT.push(tween);
 }
 
-/** Stores a non-number into each field once (and puts the value back): the field becomes tagged. */
+/**
+ * Stores a value of the other kind (a non-number, or a double) into each field once and puts
+ * the value back: the field becomes tagged.
+ */
 function generalize(object: object, keys: readonly string[]): void {
   const fields = object as Record<string, unknown>;
   for (const key of keys) {
     const value = fields[key];
-    fields[key] = null;
+    fields[key] = typeof value === 'number' ? null : 0.5;
     fields[key] = value;
   }
 }
 
 /** The Tween fields that hold numbers other than small integers. */
-const TWEEN_NUMBERS: readonly string[] = ['_start', '_hold', '_rate', '_previous'];
+const TWEEN_NUMBERS: readonly string[] = ['_start', '_hold', '_rate', '_previous', '_underlying'];
 
 /** A tween's rarely used state: its callbacks, their event bits and its `finished` promise. */
 class TweenExtras {
@@ -251,7 +276,16 @@ class TweenExtras {
  */
 export class Tween {
   readonly scheduler: Scheduler;
-  /** @internal */ _effect: Effect;
+  /**
+   * @internal The effect; undefined for an inline tween (`animate`'s `{ key: [a, b] }`), whose
+   * target, key and values live in its row of the active array, and which gets its
+   * KeyframeEffect (`Scheduler._materialize`) before it leaves the array or is read otherwise.
+   */
+  _effect: Effect | undefined;
+  /** @internal An inline tween's timing (undefined once it has an effect). */
+  _timing: NormalizedTiming | undefined;
+  /** @internal An inline tween's underlying value, captured at its first write (else undefined). */
+  _underlying: number | undefined = undefined;
 
   // Web Animations state. NaN stands for "unresolved".
   /** @internal */ _start = Number.NaN;
@@ -276,17 +310,32 @@ export class Tween {
    */
   _x: TweenExtras | undefined = undefined;
 
-  /** @internal Use `scheduler.play(effect)` or `scheduler.animate(…)`. */
-  constructor(scheduler: Scheduler, effect: Effect, playbackRate: number) {
+  /**
+   * @internal Use `scheduler.play(effect)` or `scheduler.animate(…)`. An inline tween has no
+   * effect and its `timing`.
+   */
+  constructor(
+    scheduler: Scheduler,
+    effect: Effect | undefined,
+    playbackRate: number,
+    timing?: NormalizedTiming,
+  ) {
     this.scheduler = scheduler;
     this._effect = effect;
+    this._timing = timing;
     this._rate = playbackRate;
-    if (effect.attach) effect.attach(() => this.invalidate());
+    if (effect?.attach) effect.attach(() => this.invalidate());
   }
 
   /** The effect this tween plays. */
   get effect(): Effect {
-    return this._effect;
+    return this._effect ?? this.scheduler._materialize(this);
+  }
+
+  /** @internal The effect's timing. */
+  get _t(): NormalizedTiming {
+    const effect = this._effect;
+    return effect === undefined ? (this._timing as NormalizedTiming) : effect.timing;
   }
 
   get onStart(): TweenCallback | undefined {
@@ -395,7 +444,7 @@ export class Tween {
     if (current === null && Number.isNaN(this._start) && !this._pendingPlay) return 'idle';
     if (Number.isNaN(this._start) && !this._pendingPlay) return 'paused';
     if (current !== null) {
-      if (this._rate > 0 && current >= this._effect.timing.endTime) return 'finished';
+      if (this._rate > 0 && current >= this._t.endTime) return 'finished';
       if (this._rate < 0 && current <= 0) return 'finished';
     }
     return 'running';
@@ -431,7 +480,7 @@ export class Tween {
    * backwards from idle.
    */
   play(): void {
-    const end = this._effect.timing.endTime;
+    const end = this._t.endTime;
     const current = this.currentTime;
     let seek = Number.NaN;
     if (this._rate > 0 && (current === null || current < 0 || current >= end)) seek = 0;
@@ -462,7 +511,7 @@ export class Tween {
     if (this.playState === 'paused') return;
     let current = this.currentTime;
     if (current === null) {
-      const end = this._effect.timing.endTime;
+      const end = this._t.endTime;
       if (this._rate < 0 && end === Number.POSITIVE_INFINITY) {
         throw invalidState('Tween.pause: cannot pause an infinite effect at its end');
       }
@@ -486,7 +535,7 @@ export class Tween {
    * rate is 0 or the effect is infinite.
    */
   finish(): void {
-    const end = this._effect.timing.endTime;
+    const end = this._t.endTime;
     if (this._rate === 0) throw invalidState('Tween.finish: the playback rate is 0');
     if (this._rate > 0 && end === Number.POSITIVE_INFINITY) {
       throw invalidState('Tween.finish: the effect is infinite');
@@ -511,7 +560,7 @@ export class Tween {
     if (this._inEffect) {
       this._inEffect = false;
       try {
-        this._effect.clear();
+        this.effect.clear();
       } catch (error) {
         scheduler._report(error, this);
       }
@@ -541,6 +590,7 @@ export class Tween {
   /** @internal Replaces the effect (retarget) and restarts at local time 0 now. */
   _replace(effect: Effect): void {
     this._effect = effect;
+    this._timing = undefined;
     if (effect.attach) effect.attach(() => this.invalidate());
     this._rate = 1;
     this._hold = Number.NaN;
@@ -568,7 +618,7 @@ export class Tween {
       const unconstrained = didSeek
         ? (this.currentTime ?? 0)
         : (this.scheduler.time - this._start) * this._rate;
-      const end = this._effect.timing.endTime;
+      const end = this._t.endTime;
       const previous = this._previous;
       if (this._rate > 0 && unconstrained >= end) {
         this._hold = didSeek
@@ -771,7 +821,91 @@ export class Scheduler {
           : typeof options === 'object' && options !== null
             ? this._timing(options.duration, options)
             : this.normalize(options);
+    const key = pairKey(keyframes);
+    if (
+      key !== undefined &&
+      typeof target === 'object' &&
+      target !== null &&
+      this._compat === undefined &&
+      !this._sampling &&
+      normalized.endTime > 0 &&
+      options.onStart === undefined &&
+      options.onUpdate === undefined &&
+      options.onRepeat === undefined &&
+      options.onComplete === undefined
+    ) {
+      const rate = options.playbackRate ?? 1;
+      if (typeof rate === 'number' && rate > 0 && rate < Number.POSITIVE_INFINITY) {
+        return this._animateInline(target, keyframes, key, normalized, rate);
+      }
+    }
     return this.play(new KeyframeEffect(target, keyframes, normalized), options);
+  }
+
+  /**
+   * `animate`'s common case, `{ key: [a, b] }` played forwards without callbacks, with no
+   * KeyframeEffect (made only when needed: `_materialize`): the tween plays (web-animations-1
+   * §4.4.4 from idle: hold time 0, pending) and its row is filled now, flagged PENDING, so that
+   * its first sample resolves the start time and writes in the fast path. Same state and
+   * values as `play(new KeyframeEffect(…))`.
+   */
+  private _animateInline(
+    target: object,
+    keyframes: Keyframes,
+    key: string,
+    timing: NormalizedTiming,
+    rate: number,
+  ): Tween {
+    const pair = (keyframes as Readonly<Record<string, readonly [number, number]>>)[
+      key
+    ] as readonly [number, number];
+    const tween = new Tween(this, undefined, rate, timing);
+    // play() from idle, rate > 0: the hold time is 0 and the play pending.
+    tween._hold = 0;
+    tween._pendingPlay = true;
+    this._add(tween);
+    this._setFast(tween, target as Record<string, unknown>, key, pair[0], pair[1]);
+    const o = tween._index * STRIDE;
+    this._data[o + F_FLAGS] = (this._data[o + F_FLAGS] as number) | PENDING;
+    return tween;
+  }
+
+  /**
+   * @internal Gives an inline tween its KeyframeEffect, from its row (an inline tween is always
+   * in the active array), with the underlying value it captured.
+   */
+  _materialize(tween: Tween): Effect {
+    const i = tween._index;
+    const o = i * STRIDE;
+    const effect = inlineEffect(
+      this._targets[i] as Record<string, unknown>,
+      tween._t,
+      this._keys[i] as string,
+      this._data[o + F_A] as number,
+      this._data[o + F_B] as number,
+      tween._underlying,
+    );
+    tween._effect = effect;
+    tween._timing = undefined;
+    tween._underlying = undefined;
+    return effect;
+  }
+
+  /**
+   * The first sample of a PENDING row: `_resolvePending` (the hold time is 0, so the start
+   * time is this tick's) and `_enter`, whose row is already filled but for the start time.
+   */
+  private _resolveInline(tween: Tween, o: number): void {
+    const time = this.time;
+    tween._pendingPlay = false;
+    tween._start = time;
+    tween._hold = Number.NaN;
+    // _updateFinished(false): the current time is 0, before the end (endTime > 0).
+    if (tween._x === undefined) tween._previous = 0;
+    else tween._updateFinished(false);
+    const data = this._data;
+    data[o + F_START] = time;
+    data[o + F_FLAGS] = (data[o + F_FLAGS] as number) & ~PENDING;
   }
 
   /**
@@ -1026,6 +1160,11 @@ export class Scheduler {
         }
       }
       if (flags !== 0) {
+        if ((flags & PENDING) !== 0) {
+          this._resolveInline(active[i] as Tween, o);
+          i--;
+          continue;
+        }
         const local = (time - (data[o + F_START] as number)) * (data[o + F_RATE] as number);
         // web-animations-1 §4.8–§4.10 in the active phase, spec rules (equal to computeTiming).
         const activeTime = local - (data[o + F_DELAY] as number);
@@ -1082,12 +1221,28 @@ export class Scheduler {
     return FIRST;
   }
 
-  /** The fast path's `effect.apply` (any effect but an inline property); false if it threw. */
+  /**
+   * The fast path's `effect.apply` (any effect but a direct property, or the first write of a
+   * direct one, which captures its underlying value); false if it threw.
+   */
   private _applyFast(i: number, progress: number, iteration: number, reversed: boolean): boolean {
     const tween = this._active[i] as Tween;
     try {
+      const effect = tween._effect;
+      if (effect === undefined) {
+        // An inline tween's first write: KeyframeEffect.apply's, with the row's values.
+        const target = this._targets[i] as Record<string, unknown>;
+        const key = this._keys[i] as string;
+        const o = i * STRIDE;
+        if (tween._underlying === undefined) {
+          const current = target[key];
+          tween._underlying = typeof current === 'number' ? current : 0;
+        }
+        target[key] = lerp(this._data[o + F_A] as number, this._data[o + F_B] as number, progress);
+        return true;
+      }
       const forwards = (this._data[i * STRIDE + F_RATE] as number) >= 0;
-      tween._effect.apply(progress, iteration, forwards !== reversed);
+      effect.apply(progress, iteration, forwards !== reversed);
       return true;
     } catch (error) {
       this._fail(tween, error);
@@ -1110,7 +1265,7 @@ export class Scheduler {
     ) {
       return false;
     }
-    const effect = tween._effect;
+    const effect = tween.effect;
     const key = effect instanceof KeyframeEffect ? effect.directKey() : undefined;
     if (key !== undefined) {
       const keyframes = effect as KeyframeEffect;
@@ -1138,7 +1293,7 @@ export class Scheduler {
     const data = this._data;
     data[o + F_START] = tween._start;
     data[o + F_RATE] = tween._rate;
-    const t = tween._effect.timing;
+    const t = tween._t;
     data[o + F_LO] = beforeActive(t);
     data[o + F_HI] = activeAfter(t);
     data[o + F_DELAY] = t.delay;
@@ -1156,7 +1311,7 @@ export class Scheduler {
       beforeActive(t) === t.delay;
     data[o + F_FLAGS] =
       1 |
-      (DIRECTION_CODE[t.direction] << 1) |
+      (directionCode(t.direction) << 1) |
       ((tween._x?.listens ?? 0) << 3) |
       (plain ? PLAIN_ROW | (tween._iteration === 0 ? PLAIN : 0) : 0);
     this._easings[i] = t.easing;
@@ -1176,6 +1331,7 @@ export class Scheduler {
    * pending play just resolved and filled its row (the fast path samples it).
    */
   private _sampleSlow(tween: Tween, time: number): boolean {
+    const effect = tween.effect;
     // A pending play resolves on the tween's first sample: its start time is this tick's.
     if (tween._pendingPlay && this._resolvePending(tween, time)) return true;
     tween._updateFinished(false);
@@ -1194,19 +1350,19 @@ export class Scheduler {
         : backwards
           ? BACKWARD
           : FORWARD;
-    const out = computeTiming(tween._effect.timing, local, options, this._out);
+    const out = computeTiming(effect.timing, local, options, this._out);
     let events = 0;
     const progress = out.progress;
     try {
       if (progress === null) {
         if (tween._inEffect) {
           tween._inEffect = false;
-          tween._effect.clear();
+          effect.clear();
         }
       } else {
         const iteration = out.currentIteration ?? 0;
         const forwardsIteration = out.currentDirection !== 'reverse';
-        tween._effect.apply(progress, iteration, !backwards === forwardsIteration);
+        effect.apply(progress, iteration, !backwards === forwardsIteration);
         tween._inEffect = true;
         events |= EV_UPDATE;
         if (out.phase === 'active') {
@@ -1236,7 +1392,7 @@ export class Scheduler {
       this._enter(tween);
     } else {
       // Before or after the active interval: nothing changes until a boundary.
-      const timing = tween._effect.timing;
+      const timing = effect.timing;
       let wakeLocal: number;
       const lo = beforeActive(timing);
       const hi = activeAfter(timing);
@@ -1264,6 +1420,7 @@ export class Scheduler {
     }
     this._ticking = true;
     try {
+      if (tween._where === SLEEPING) this._remove(tween); // off the heap before it joins the array
       this._add(tween);
       this._sampleSlow(tween, this.time);
     } finally {
@@ -1382,7 +1539,7 @@ export class Scheduler {
     const i = this._count++;
     tween._where = ACTIVE;
     tween._index = i;
-    const easing = tween._effect.timing.easing;
+    const easing = tween._t.easing;
     if (i < this._active.length) {
       this._active[i] = tween;
       this._easings[i] = easing;
@@ -1416,6 +1573,7 @@ export class Scheduler {
     else {
       const list = this._active;
       if (list[index] !== tween) return;
+      if (tween._effect === undefined) this._materialize(tween);
       const lastIndex = --this._count;
       const last = list[lastIndex] as Tween;
       if (last !== tween) {

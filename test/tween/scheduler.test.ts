@@ -690,3 +690,25 @@ describe('animate: defaults under a duration', () => {
     );
   });
 });
+
+describe('controls on a sleeping tween', () => {
+  it('finish() in the delay takes the tween off the sleep heap (it was left there, and a later tick looped)', () => {
+    const s = new Scheduler();
+    const o = { x: -1 };
+    const tween = s.animate(o, { x: [0, 100] }, { duration: 100, delay: 500, fill: 'forwards' });
+    s.tick(0);
+    s.tick(10);
+    expect(s.activeCount).toBe(0); // asleep until 500
+    expect(s.size).toBe(1);
+    tween.finish();
+    expect(o.x).toBe(100);
+    expect(tween.playState).toBe('finished');
+    expect(s.size).toBe(0);
+    tween.currentTime = 550; // back into the active interval, running from there
+    s.tick(20);
+    expect(o.x).toBe(60);
+    s.tick(100);
+    expect(o.x).toBe(100);
+    expect(s.size).toBe(0);
+  });
+});
