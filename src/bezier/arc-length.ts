@@ -435,6 +435,9 @@ function horner(c: ArrayLike<number>, k: number, u: number): number {
   return u * p;
 }
 
+/** Scratch lengths of the current segment's pieces. */
+const lens = /*#__PURE__*/ zeros(64);
+
 /** Scratch stack of build nodes for `refine` (the build is synchronous, so one suffices). */
 let nodes = /*#__PURE__*/ zeros(NODE * (MAX_DEPTH + 8));
 /** Scratch rows of the table being built (the build is synchronous, so one set suffices). */
@@ -630,20 +633,27 @@ export function arcLength<P extends Point>(
     loadSegment(f, i);
     loadRoots(f.dim);
     let nb = pieces(f, i);
-    // A rough segment length for the inverse tolerance (Gauss–Legendre: the Hermite rule over a
-    // whole piece can be far off where the Taylor data do not reach across it).
+    // A rough segment length for the inverse tolerance: Gauss–Legendre over the pieces (the
+    // Hermite rule over a whole piece can be far off where the Taylor data do not reach across
+    // it), or the Hermite rule over a grid, whose intervals it does reach across.
     let rough = 0;
-    for (let k = 0; k + 1 < nb; k++) rough += gl4(f, i, brk[k], brk[k + 1]);
-    if (nb === 2 && rootsClear()) nb = reachGrid();
+    const grid = nb === 2 && rootsClear();
+    if (grid) nb = reachGrid();
+    else for (let k = 0; k + 1 < nb; k++) rough += gl4(f, i, brk[k], brk[k + 1]);
     if (nodes.length < NODE * (nb + MAX_DEPTH + 2)) nodes = zeros(NODE * (nb + MAX_DEPTH + 2));
     const nd = nodes;
     for (let k = 0; k < nb; k++) node(brk[k], nd, NODE * k);
+    for (let k = 0; k + 1 < nb; k++) {
+      const W = pieceLength(f, i, NODE * k);
+      if (k === lens.length) lens.push(W);
+      else lens[k] = W;
+      if (grid) rough += W;
+    }
     r.i = i;
     r.invTol = 0.5 * accuracy * rough;
     r.top = NODE * nb;
-    for (let k = 0; k + 1 < nb; k++) {
-      total += refine(r, NODE * k, NODE * (k + 1), pieceLength(f, i, NODE * k), total, 0);
-    }
+    for (let k = 0; k + 1 < nb; k++)
+      total += refine(r, NODE * k, NODE * (k + 1), lens[k], total, 0);
   }
   segS[f.count] = total;
   segFirst[f.count] = r.n;
@@ -668,25 +678,28 @@ function pieceLength(f: Flat, i: number, a: number): number {
  * the middle at 1.25e-8·L).
  */
 const GRID_REACH = 2;
+const GRID_INV = 1 / GRID_REACH;
+const GRID_R2 = GRID_REACH * GRID_REACH - 1;
+const GRID_R2INV = 1 / GRID_R2;
 
 /**
- * The widest d ≤ 1 for which every known zero of P keeps more than R·d from [t, t + d]: for a
+ * The widest d ≤ 1 for which every known zero of P keeps more than R·d from [t, t + d]
+ * (R = GRID_REACH): for a
  * zero x + iy with u = x − t, |y| = b, that is √(u² + b²)/R when u ≤ 0, b/R when b > R·u
  * (the zero is then over the interval), else the root of (u − d)² + b² = R²d²,
  * d = (√(R²u² + (R² − 1)b²) − u)/(R² − 1).
  */
-function reachWidth(t: number, R: number): number {
-  const R2 = R * R - 1;
+function reachWidth(t: number): number {
   let d = 1;
   for (let j = 0; j < rootCount; j++) {
     const u = rootRe[j] - t;
     const b = Math.abs(rootIm[j]);
     const dj =
       u <= 0
-        ? Math.sqrt(u * u + b * b) / R
-        : b > R * u
-          ? b / R
-          : (Math.sqrt(R * R * u * u + R2 * b * b) - u) / R2;
+        ? Math.sqrt(u * u + b * b) * GRID_INV
+        : b > GRID_REACH * u
+          ? b * GRID_INV
+          : (Math.sqrt(GRID_REACH * GRID_REACH * u * u + GRID_R2 * b * b) - u) * GRID_R2INV;
     if (dj < d) d = dj;
   }
   return d;
@@ -704,7 +717,7 @@ function reachGrid(): number {
   let n = 1;
   let t = 0;
   for (;;) {
-    const d = reachWidth(t, GRID_REACH);
+    const d = reachWidth(t);
     const rest = 1 - t;
     if (rest <= d) break;
     t += Math.min(d, 0.5 * rest);
