@@ -467,10 +467,17 @@ export function inlineEffect(
   b: number,
   underlying: number | undefined,
 ): KeyframeEffect {
-  const effect = new KeyframeEffect(target, { [key]: [a, b] }, timing);
-  if (underlying !== undefined) effect._capturedAs(underlying);
+  const effect = new KeyframeEffect(target, INLINE, timing);
+  effect._inline(key, a, b, underlying);
   return effect;
 }
+
+/**
+ * The keyframes of `inlineEffect`, which sets the inline form itself: no keyframe object is
+ * built and parsed (parsing one of another shape here would make `pairKey`'s property access,
+ * on `animate`'s path, polymorphic).
+ */
+const INLINE: Keyframes = /*#__PURE__*/ Object.freeze({});
 
 /** @internal The KeyframeEffect fields that hold numbers (made tagged: see the scheduler's `keepClasses`). */
 export const KEYFRAME_NUMBERS: readonly string[] = ['_a', '_b', '_underlying'];
@@ -497,9 +504,9 @@ export class KeyframeEffect implements Effect {
   // The commonest form, one property `{ key: [a, b] }`, is held inline (`_channels` undefined):
   // its key, its two values and its underlying value, with no Channel until `channels` is read.
   private _channels: Channel[] | undefined = undefined;
-  private readonly _key: string = '';
-  private readonly _a: number = 0;
-  private readonly _b: number = 0;
+  private _key = '';
+  private _a = 0;
+  private _b = 0;
   private _underlying = 0;
   private _captured = false;
 
@@ -518,6 +525,7 @@ export class KeyframeEffect implements Effect {
       this._channels = channels;
       return;
     }
+    if (keyframes === INLINE) return;
     const key = pairKey(keyframes);
     if (key !== undefined) {
       const pair = (keyframes as Readonly<Record<string, readonly [number, number]>>)[
@@ -532,10 +540,15 @@ export class KeyframeEffect implements Effect {
     this._channels = this.simpleForm(keyframes) ?? this.general(keyframes, record);
   }
 
-  /** @internal The inline form's underlying value was captured elsewhere (see `inlineEffect`). */
-  _capturedAs(underlying: number): void {
-    this._underlying = underlying;
-    this._captured = true;
+  /** @internal Sets the inline form (see `inlineEffect`); `underlying` if it was captured. */
+  _inline(key: string, a: number, b: number, underlying: number | undefined): void {
+    this._key = key;
+    this._a = a;
+    this._b = b;
+    if (underlying !== undefined) {
+      this._underlying = underlying;
+      this._captured = true;
+    }
   }
 
   /** @internal One Channel per property (built on first use for the inline form). */
