@@ -65,7 +65,8 @@ const NODE = 18;
 /**
  * The table is one packed array, ROW numbers per interval: start distance, 1/length, t₀, dt,
  * segment, flag (0: polynomial inverse; 1, 2, 3: Newton, zero speed at the start, end or both),
- * then the K inverse coefficients c₁…c₁₁ (one allocation, and a query reads one cache line or two).
+ * then the 11 inverse coefficients (see `hermiteInverse`): one allocation, and a query reads
+ * one or two cache lines.
  */
 const ROW = 17;
 /** Offset of the inverse coefficients within a row. */
@@ -167,7 +168,7 @@ function node(t: number, nd: number[], o: number): void {
   nd[o + 5] = w4;
   nd[o + 6] = w5;
   const c2 = 0.5 * w1 * r;
-  const c3 = (w2 * r) / 3;
+  const c3 = w2 * r * THIRD;
   const c4 = 0.25 * w3 * r;
   const c5 = 0.2 * w4 * r;
   const c22 = c2 * c2;
@@ -219,6 +220,8 @@ function seriesP(t: number): void {
   ps[6] = tail;
 }
 
+const THIRD = 1 / 3;
+
 /** qᵢ·qⱼ of the shifted hodograph coefficients in `q`. */
 function dot(i: number, j: number): number {
   const a = 3 * i;
@@ -253,16 +256,14 @@ function hermiteLength(nd: number[], a: number, b: number): number {
   );
 }
 
-/** Number of stored inverse coefficients per interval (c1..c11). */
-const K = 11;
-
 /**
- * Coefficients c1..c11 of the two-point Hermite τ(u) = Σ cₖuᵏ of degree 11 that inverts s(t) on
- * the interval between nodes a and b, in normalized units u = (s − s_a)/W, τ = (t − t_a)/dt:
- * τ and its first five derivatives match the inverse's at both ends (the node's bₖ scaled by
- * Wᵏ/dt). Written τ = Tₐ(u) + u⁶·r(u), Tₐ the Taylor polynomial at 0 and r of degree 5 found
- * from the Taylor coefficients at 1 by a triangular solve against (1 + x)⁶. Its error is O(W¹²)
- * and peaks at u = ½.
+ * The two-point Hermite τ(u) of degree 11 that inverts s(t) on the interval between nodes a and
+ * b, in normalized units u = (s − s_a)/W, τ = (t − t_a)/dt: τ and its first five derivatives
+ * match the inverse's at both ends (the node's bₖ scaled by Wᵏ/dt). Written
+ * τ = Tₐ(u) + u⁶·r(u − 1), Tₐ = Σₖ₌₁⁵ aₖuᵏ the Taylor polynomial at 0 and r of degree 5 found from
+ * the Taylor coefficients at 1 by a triangular solve against (1 + x)⁶; stored as a₁…a₅, r₀…r₅
+ * (`inverseAt` evaluates the two parts as independent Horner chains). Its error is O(W¹²) and
+ * peaks at u = ½.
  */
 function hermiteInverse(
   nd: number[],
@@ -301,14 +302,12 @@ function hermiteInverse(
   const r2 = e2 - 6 * r1 - 15 * r0;
   const r3 = e3 - 6 * r2 - 15 * r1 - 20 * r0;
   const r4 = e4 - 6 * r3 - 15 * r2 - 20 * r1 - 15 * r0;
-  const r5 = e5 - 6 * r4 - 15 * r3 - 20 * r2 - 15 * r1 - 6 * r0;
-  // Back to powers of u (a shift by −1).
-  out[p + 5] = r0 - r1 + r2 - r3 + r4 - r5;
-  out[p + 6] = r1 - 2 * r2 + 3 * r3 - 4 * r4 + 5 * r5;
-  out[p + 7] = r2 - 3 * r3 + 6 * r4 - 10 * r5;
-  out[p + 8] = r3 - 4 * r4 + 10 * r5;
-  out[p + 9] = r4 - 5 * r5;
-  out[p + 10] = r5;
+  out[p + 5] = r0;
+  out[p + 6] = r1;
+  out[p + 7] = r2;
+  out[p + 8] = r3;
+  out[p + 9] = r4;
+  out[p + 10] = e5 - 6 * r4 - 15 * r3 - 20 * r2 - 15 * r1 - 6 * r0;
 }
 
 /**
@@ -429,10 +428,14 @@ function cauchyReaches(nd: number[], o: number, dt: number): boolean {
   );
 }
 
-function horner(c: ArrayLike<number>, k: number, u: number): number {
-  let p = c[k + K - 1];
-  for (let j = K - 2; j >= 0; j--) p = c[k + j] + u * p;
-  return u * p;
+/** τ(u) from the coefficients at c[k …] (see `hermiteInverse`). */
+function inverseAt(c: number[], k: number, u: number): number {
+  const x = u - 1;
+  const u3 = u * u * u;
+  const taylor = u * (c[k] + u * (c[k + 1] + u * (c[k + 2] + u * (c[k + 3] + u * c[k + 4]))));
+  const rest =
+    c[k + 5] + x * (c[k + 6] + x * (c[k + 7] + x * (c[k + 8] + x * (c[k + 9] + x * c[k + 10]))));
+  return taylor + u3 * u3 * rest;
 }
 
 /** Scratch lengths of the current segment's pieces. */
@@ -477,7 +480,7 @@ function newtonRow(r: Refiner, s0: number, ds: number, t0: number, dt: number, f
   const o = row(r, s0, ds, t0, dt, flag);
   const c = rows;
   c[o] = 1;
-  for (let k = 1; k < K; k++) c[o + k] = 0;
+  for (let k = 1; k < 11; k++) c[o + k] = 0;
   r.n++;
 }
 
@@ -517,21 +520,23 @@ function refine(r: Refiner, a: number, b: number, W: number, s0: number, depth: 
     node(tc, nd, c);
     A = hermiteLength(nd, a, c);
     B = hermiteLength(nd, c, b);
-    // The halves' sum is about 4096× more accurate than W: |A + B − W| measures W's error.
-    const lengthErr = Math.abs(A + B - W) / (r.relTol * W);
+    // The halves' sum is about 4096× more accurate than W: |A + B − W| measures W's error
+    // (compared without dividing: a NaN fails every test and splits).
+    const lengthOk = Math.abs(A + B - W) <= LOOSE * r.relTol * W;
     // The check trusts the error to peak at the middle, as its O(W¹²) term says; where the
     // interval outruns the end nodes' Taylor data (a complex zero of P near) it need not: split.
     const reach =
       rootCount >= 0 ? reaches(ta, tb) : cauchyReaches(nd, a, dt) && cauchyReaches(nd, b, dt);
-    const invErr = reach ? Math.abs(A - B) / (2 * r.invTol) : Number.POSITIVE_INFINITY;
-    if (lengthErr <= LOOSE) {
-      if (invErr <= 1) {
+    const invErr = reach ? Math.abs(A - B) : Number.POSITIVE_INFINITY;
+    const invTol2 = 2 * r.invTol;
+    if (lengthOk) {
+      if (invErr <= invTol2) {
         r.top = c;
         hermiteInverse(nd, a, b, W, rows, row(r, s0, A + B, ta, dt, 0));
         r.n++;
         return A + B;
       }
-      if (invErr <= LOOSE) {
+      if (invErr <= LOOSE * invTol2) {
         r.top = c;
         hermiteInverse(nd, a, c, A, rows, row(r, s0, A, ta, tc - ta, 0));
         r.n++;
@@ -905,7 +910,7 @@ class ArcTable<P extends Point> implements ArcLength<P> {
     const dt = tab[o + 3];
     const fl = tab[o + 5];
     if (fl === 0) {
-      const tau = horner(tab, o + COEF, u);
+      const tau = inverseAt(tab, o + COEF, u);
       this.#locT = tau <= 0 ? t0 : tau >= 1 ? t0 + dt : t0 + dt * tau;
       return;
     }
