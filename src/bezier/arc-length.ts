@@ -488,7 +488,15 @@ function newtonRow(r: Refiner, s0: number, ds: number, t0: number, dt: number, f
  * Refines the interval between nodes a and b (length W) and appends its accepted intervals;
  * returns the accepted length.
  */
-function refine(r: Refiner, a: number, b: number, W: number, s0: number, depth: number): number {
+function refine(
+  r: Refiner,
+  a: number,
+  b: number,
+  W: number,
+  s0: number,
+  depth: number,
+  pre: number,
+): number {
   const nd = nodes;
   const ta = nd[a];
   const tb = nd[b];
@@ -498,8 +506,10 @@ function refine(r: Refiner, a: number, b: number, W: number, s0: number, depth: 
   if (!(W > 0)) return 0;
   const zeroA = nd[a + 1] * dt <= ZERO_SPEED * W;
   const zeroB = nd[b + 1] * dt <= ZERO_SPEED * W;
-  const c = r.top;
-  r.top += NODE;
+  // The check node's slot: the one the caller filled (pre), or the next free one.
+  const mark = r.top;
+  const c = pre >= 0 ? pre : mark;
+  if (pre < 0) r.top += NODE;
   let A: number;
   let B: number;
   if (zeroA || zeroB) {
@@ -508,16 +518,14 @@ function refine(r: Refiner, a: number, b: number, W: number, s0: number, depth: 
     A = gl4(r.f, r.i, ta, tc);
     B = gl4(r.f, r.i, tc, tb);
     if (Math.abs(A + B - W) <= r.relTol * W || depth >= MAX_DEPTH) {
-      r.top = c;
+      r.top = mark;
       newtonRow(r, s0, A + B, ta, dt, zeroA && !zeroB ? 1 : zeroB && !zeroA ? 2 : 3);
       return A + B;
     }
     node(tc, nd, c);
   } else {
-    // Check where the inverse puts the middle distance (its error peaks there).
-    let tc = ta + dt * hermiteMid(nd, a, b, W);
-    if (!(tc > ta + 0.125 * dt && tc < tb - 0.125 * dt)) tc = 0.5 * (ta + tb);
-    node(tc, nd, c);
+    if (pre < 0) node(checkT(nd, a, b, W), nd, c);
+    const tc = nd[c];
     A = hermiteLength(nd, a, c);
     B = hermiteLength(nd, c, b);
     // The halves' sum is about 4096× more accurate than W: |A + B − W| measures W's error
@@ -531,13 +539,13 @@ function refine(r: Refiner, a: number, b: number, W: number, s0: number, depth: 
     const invTol2 = 2 * r.invTol;
     if (lengthOk) {
       if (invErr <= invTol2) {
-        r.top = c;
+        r.top = mark;
         hermiteInverse(nd, a, b, W, rows, row(r, s0, A + B, ta, dt, 0));
         r.n++;
         return A + B;
       }
       if (invErr <= LOOSE * invTol2) {
-        r.top = c;
+        r.top = mark;
         hermiteInverse(nd, a, c, A, rows, row(r, s0, A, ta, tc - ta, 0));
         r.n++;
         hermiteInverse(nd, c, b, B, rows, row(r, s0 + A, B, tc, tb - tc, 0));
@@ -546,16 +554,27 @@ function refine(r: Refiner, a: number, b: number, W: number, s0: number, depth: 
       }
     }
     if (depth >= MAX_DEPTH) {
-      r.top = c;
+      r.top = mark;
       const L = gl4(r.f, r.i, ta, tb);
       newtonRow(r, s0, L, ta, dt, 3);
       return L;
     }
   }
-  const left = refine(r, a, c, A, s0, depth + 1);
-  const right = refine(r, c, b, B, s0 + left, depth + 1);
-  r.top = c;
+  const left = refine(r, a, c, A, s0, depth + 1, -1);
+  const right = refine(r, c, b, B, s0 + left, depth + 1, -1);
+  r.top = mark;
   return left + right;
+}
+
+/**
+ * Where the check node of the interval between nodes a and b goes: where the inverse puts the
+ * middle distance (its error peaks there), kept off the ends.
+ */
+function checkT(nd: number[], a: number, b: number, W: number): number {
+  const ta = nd[a];
+  const dt = nd[b] - ta;
+  const tc = ta + dt * hermiteMid(nd, a, b, W);
+  return tc > ta + 0.125 * dt && tc < ta + 0.875 * dt ? tc : ta + 0.5 * dt;
 }
 
 // Gauss–Legendre 4-point nodes and weights on [−1, 1] (±x1, ±x2).
@@ -645,7 +664,9 @@ export function arcLength<P extends Point>(
     const grid = nb === 2 && rootsClear();
     if (grid) nb = reachGrid();
     else for (let k = 0; k + 1 < nb; k++) rough += gl4(f, i, brk[k], brk[k + 1]);
-    if (nodes.length < NODE * (nb + MAX_DEPTH + 2)) nodes = zeros(NODE * (nb + MAX_DEPTH + 2));
+    if (nodes.length < NODE * (2 * nb + MAX_DEPTH + 2)) {
+      nodes = zeros(NODE * (2 * nb + MAX_DEPTH + 2));
+    }
     const nd = nodes;
     for (let k = 0; k < nb; k++) node(brk[k], nd, NODE * k);
     for (let k = 0; k + 1 < nb; k++) {
@@ -656,9 +677,21 @@ export function arcLength<P extends Point>(
     }
     r.i = i;
     r.invTol = 0.5 * accuracy * rough;
-    r.top = NODE * nb;
-    for (let k = 0; k + 1 < nb; k++)
-      total += refine(r, NODE * k, NODE * (k + 1), lens[k], total, 0);
+    if (grid) {
+      // Every check node first, in slots nb…2nb − 2: independent work the processor overlaps.
+      for (let k = 0; k + 1 < nb; k++) {
+        node(checkT(nd, NODE * k, NODE * (k + 1), lens[k]), nd, NODE * (nb + k));
+      }
+      r.top = NODE * (2 * nb - 1);
+      for (let k = 0; k + 1 < nb; k++) {
+        total += refine(r, NODE * k, NODE * (k + 1), lens[k], total, 0, NODE * (nb + k));
+      }
+    } else {
+      r.top = NODE * nb;
+      for (let k = 0; k + 1 < nb; k++) {
+        total += refine(r, NODE * k, NODE * (k + 1), lens[k], total, 0, -1);
+      }
+    }
   }
   segS[f.count] = total;
   segFirst[f.count] = r.n;
