@@ -124,6 +124,11 @@ const ACTIVE = 1;
 const SLEEPING = 2;
 /** Added while the active array is being sampled (from `onError`): joins it after the pass. */
 const LATE = 3;
+// Tween._state: where (above) in bits 0–1, then three flags.
+const WHERE = 3;
+const PENDING_PLAY = 4;
+const STARTED = 8;
+const IN_EFFECT = 16;
 
 const EV_START = 1;
 const EV_REPEAT = 2;
@@ -291,18 +296,47 @@ export class Tween {
   /** @internal */ _start = Number.NaN;
   /** @internal */ _hold = Number.NaN;
   /** @internal */ _rate: number;
-  /** @internal */ _pendingPlay = false;
   /** @internal */ _previous = Number.NaN;
 
-  // Where the scheduler keeps it.
-  /** @internal */ _where = NOWHERE;
+  /**
+   * @internal Where the scheduler keeps it (NOWHERE, ACTIVE, SLEEPING, LATE: bits 0–1) and the
+   * flags PENDING_PLAY, STARTED and IN_EFFECT, in one small integer (one field, not four).
+   */
+  _state = NOWHERE;
   /** @internal */ _index = -1;
 
   // Sampling state.
   /** @internal The last sampled iteration while active; -1 for none (iterations are ≥ 0). */
   _iteration = -1;
-  /** @internal */ _started = false;
-  /** @internal */ _inEffect = false;
+
+  /** @internal Where the scheduler keeps it. */
+  get _where(): number {
+    return this._state & WHERE;
+  }
+  set _where(where: number) {
+    this._state = (this._state & ~WHERE) | where;
+  }
+  /** @internal A play is waiting for the next tick to resolve its start time. */
+  get _pendingPlay(): boolean {
+    return (this._state & PENDING_PLAY) !== 0;
+  }
+  set _pendingPlay(on: boolean) {
+    this._state = on ? this._state | PENDING_PLAY : this._state & ~PENDING_PLAY;
+  }
+  /** @internal onStart was queued since the last play. */
+  get _started(): boolean {
+    return (this._state & STARTED) !== 0;
+  }
+  set _started(on: boolean) {
+    this._state = on ? this._state | STARTED : this._state & ~STARTED;
+  }
+  /** @internal The effect has written and not been cleared since. */
+  get _inEffect(): boolean {
+    return (this._state & IN_EFFECT) !== 0;
+  }
+  set _inEffect(on: boolean) {
+    this._state = on ? this._state | IN_EFFECT : this._state & ~IN_EFFECT;
+  }
 
   /**
    * @internal Callbacks, their event bits and the `finished` promise, allocated when one is
