@@ -41,6 +41,12 @@ export function doubles(n: number): number[] {
     a[0] = 0;
     return a;
   }
+  if (n === 2) {
+    const a = [0.5, 0.5];
+    a[0] = 0;
+    a[1] = 0;
+    return a;
+  }
   return n <= ZERO.length ? ZERO.slice(0, n) : zeros(n);
 }
 
