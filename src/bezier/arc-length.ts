@@ -413,6 +413,14 @@ function reaches(ta: number, tb: number): boolean {
 }
 
 /**
+ * Share of the inverse tolerance an interval passed by `cauchyReaches` may use. That test keeps
+ * zeros only dt from either end, so one can sit 0.87·dt over the middle: a collapsed-handle 2D
+ * quartic passed its middle check at 0.94 of the tolerance with 2.1× the tolerance off the
+ * middle (1.03e-8·L; 1 of 10000 sweep curves). At one half: 5.0e-9·L, 1 % more intervals.
+ */
+const CAUCHY_MARGIN = 0.5;
+
+/**
  * Whether P = |B′|² has no zero (real or complex) within dt of the node at o, where its zeros are
  * not known: true when Σₖ₌₁ |pₖ|dtᵏ < p₀ (then |P − p₀| < p₀ on that disc; the terms from k = 6
  * on are bounded by their sum times dt⁶, as dt ≤ 1). A Cauchy bound: it can understate the
@@ -536,7 +544,7 @@ function refine(
     const reach =
       rootCount >= 0 ? reaches(ta, tb) : cauchyReaches(nd, a, dt) && cauchyReaches(nd, b, dt);
     const invErr = reach ? Math.abs(A - B) : Number.POSITIVE_INFINITY;
-    const invTol2 = 2 * r.invTol;
+    const invTol2 = (rootCount >= 0 ? 2 : 2 * CAUCHY_MARGIN) * r.invTol;
     if (lengthOk) {
       if (invErr <= invTol2) {
         r.top = mark;
@@ -626,17 +634,19 @@ function gl4Halves(f: Flat, i: number, a: number, b: number): number {
  * interval (beyond it the series diverge; near it the error need not peak at the middle): on a
  * 2D curve of degree ≤ 3 the zeros are found once per segment in closed form and must keep
  * 1.75·dt from the interval (`reaches`), elsewhere a coefficient bound must rule out any within
- * dt of either end (`cauchyReaches`, which passes less often); within 64× on (2), the two halves
- * are accepted unchecked (halving divides the error by about 4096).
- * No quadrature sums and no iterative root finding: each node costs one square root. `pointAt` then costs
- * a bucket lookup, a degree-11 Horner step and one evaluation.
+ * dt of either end (`cauchyReaches`, which passes less often, and then (2) allows half the
+ * error); within 64× on (2), the two halves are accepted unchecked (halving divides the error
+ * by about 4096).
+ * No quadrature sums and no iterative root finding: each node costs one square root. `pointAt`
+ * then costs a bucket lookup, two degree-5 Horner chains and one evaluation.
  * Intervals next to a zero speed (where the inverse has an infinite slope) get their lengths by
- * 4-point Gauss–Legendre and are marked, and there `tAt` runs Newton's method on s(t) kept
- * inside the interval, with a bisection fallback.
+ * 4-point Gauss–Legendre and are marked, and there `tAt` runs Newton's method on s(t) (Gauss–
+ * Legendre on both halves of [t₀, t]) kept inside the interval, with a bisection fallback.
  *
  * Accuracy: along-path error |s(tAt(s)) − s| ≤ `accuracy` × length, relative (default 1e-8;
- * measured ≤ 3.3e-9 × length on the test cubics, 1.3e-10 on a 50-point road, ≤ 6.9e-9 on 10000
- * random 2D and 3D curves of degree 2–5 with near-cusps and collapsed handles).
+ * measured ≤ 3.3e-9 × length on the test cubics, 1.3e-10 on a 50-point road, ≤ SWEEP on 10000
+ * random 2D and 3D curves of degree 2–5 with near-cusps and collapsed handles and on 10000
+ * random 2D cubics).
  * Cost: 2–16 intervals per cubic segment at the default (see bench/bezier.md);
  * `accuracy: 1e-6` builds fewer for tables rebuilt every frame.
  * Throws TypeError/RangeError for a bad curve, path or accuracy.

@@ -122,6 +122,19 @@ describe('arcLength on random curves (default accuracy)', () => {
     }
   });
 
+  it('a quartic whose middle check passed with a zero of |B′|² 0.9 widths over it stays within 1e-8·L', () => {
+    // A collapsed handle found by a sweep (seed 9, curve 466): the coefficient bound let a zero
+    // sit near the interval's middle; its error peaked off the middle at 1.03e-8·L.
+    const q: Point2[] = [
+      { x: -13.992, y: 35.281 },
+      { x: -29.3, y: -46.22 },
+      { x: -11.247, y: -22.877 },
+      { x: -90.157, y: -68.598 },
+      { x: -90.157, y: -68.598 },
+    ];
+    within(alongError(q), 0, 1e-8, 'quartic along-path error / L');
+  });
+
   it('2D cubics with a zero of |B′|² close to an interval stay within 1e-8·L', () => {
     // Found by a random sweep: the exact reach test (2D cubics) let the first four through at a
     // reach of 1 to 1.25 interval widths, with errors of 1.0e-8 to 6.5e-8·L; the coefficient
@@ -197,6 +210,28 @@ describe('arcLength on random curves (default accuracy)', () => {
     ];
     for (const [k, c] of cubics.entries()) {
       within(alongError(c), 0, 1e-8, `cubic ${k} along-path error / L`);
+    }
+  });
+
+  it('seeded 2D cubics (plain, near-cusps, collapsed handles) stay within 1e-8·L', () => {
+    // The families of the scratch sweeps: plain cubics start from the zero-sized grid, near-cusps
+    // and collapsed handles from speed breaks (Newton intervals at the zero speeds).
+    const rnd = rng(9090);
+    const coord = () => Math.round((rnd() * 200 - 100) * 1000) / 1000;
+    const p = (): Point2 => ({ x: coord(), y: coord() });
+    for (let k = 0; k < 36; k++) {
+      const c = [p(), p(), p(), p()];
+      const kind = k % 3;
+      if (kind === 1) {
+        // Near-cusp: the inner points swapped onto the ends, off by e ∈ [1e-7, 1e-1].
+        const e = 10 ** (-1 - 6 * rnd());
+        c[1] = { x: c[3].x + e * coord(), y: c[3].y };
+        c[2] = { x: c[0].x + e * coord(), y: c[0].y };
+      } else if (kind === 2) {
+        if (rnd() < 0.5) c[1] = { ...c[0] };
+        else c[2] = { ...c[3] };
+      }
+      within(alongError(c), 0, 1e-8, `cubic ${k} (${JSON.stringify(c)}) along-path error / L`);
     }
   });
 
