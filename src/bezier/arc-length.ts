@@ -334,7 +334,7 @@ function hermiteMid(nd: number[], a: number, b: number, W: number): number {
  * interval: beyond the nearest zero the speed's and the inverse's series diverge, and within a
  * few dt of one the Hermite rules' error need not peak at the middle, where it is checked. At
  * 1.5, 2 of 6000 random 2D cubics (collapsed handles, a zero beyond the interval's end and off
- * the axis) had an interval pass at 1.504 widths with its error peaking off the middle, at
+ * the axis) had an interval pass at about 1.5 widths with its error peaking off the middle, at
  * 2.3e-8 and 2.8e-8·L; at 1.75 the worst of the same sweep is 5.4e-9·L, for 3 % more intervals.
  */
 const REACH = 1.75;
@@ -644,9 +644,9 @@ function gl4Halves(f: Flat, i: number, a: number, b: number): number {
  * Legendre on both halves of [t₀, t]) kept inside the interval, with a bisection fallback.
  *
  * Accuracy: along-path error |s(tAt(s)) − s| ≤ `accuracy` × length, relative (default 1e-8;
- * measured ≤ 3.3e-9 × length on the test cubics, 1.3e-10 on a 50-point road, ≤ SWEEP on 10000
- * random 2D and 3D curves of degree 2–5 with near-cusps and collapsed handles and on 10000
- * random 2D cubics).
+ * measured ≤ 3.3e-9 × length on the test cubics, 1.3e-10 on a 50-point road, ≤ 7.0e-9 on 10000
+ * random 2D and 3D curves of degree 2–5 with near-cusps and collapsed handles, ≤ 5.4e-9 on 10000
+ * random 2D cubics of the same families).
  * Cost: 2–16 intervals per cubic segment at the default (see bench/bezier.md);
  * `accuracy: 1e-6` builds fewer for tables rebuilt every frame.
  * Throws TypeError/RangeError for a bad curve, path or accuracy.

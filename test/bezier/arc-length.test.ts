@@ -178,10 +178,11 @@ describe('arcLength on random curves (default accuracy)', () => {
   });
 
   it('2D cubics that fooled the middle check at a reach of 1.5, or the quadrature inside a Newton interval, stay within 1e-8·L', () => {
-    // Found by sweeps of 6000 random 2D cubics (seeds 3–8): the first three at 1.4e-8 to 2.8e-8·L
-    // (an interval passed at 1.504 widths from a zero beyond its end, its error peaking off the
-    // middle); the fourth at 1.9e-8·L inside a zero-speed interval, where one Gauss–Legendre rule
-    // over [t₀, t] had its error cross zero at the interval's end (the build checks only there).
+    // Found by sweeps of 6000 random 2D cubics (seeds 3–8), where the session-2 build erred by
+    // 2.3e-8, 2.8e-8 and 1.4e-8·L: the first two had an interval pass about 1.5 widths from a zero
+    // beyond its end, its error peaking off the middle; the fourth, 1.9e-8·L inside a zero-speed
+    // interval, where one Gauss–Legendre rule over [t₀, t] had its error cross zero at the
+    // interval's end (the build checks only there).
     const cubics: Point2[][] = [
       [
         { x: 25.844, y: -42.58 },
