@@ -54,8 +54,10 @@ export function doubles(n: number): number[] {
 export function toFlat(fn: string, param: string, input: unknown): Flat {
   let curves: readonly Curve<Point>[];
   let closed = false;
+  /** A single curve's dimension, validated once here (0 for a path). */
+  let single: 0 | 2 | 3 = 0;
   if (Array.isArray(input)) {
-    curveDimension(fn, param, input, 1);
+    single = curveDimension(fn, param, input, 1);
     curves = [input as Curve<Point>];
   } else if (isPath(input)) {
     const segs = input.segments as unknown;
@@ -71,8 +73,8 @@ export function toFlat(fn: string, param: string, input: unknown): Flat {
   let hpoints = 0;
   let h2points = 0;
   for (let i = 0; i < curves.length; i++) {
-    const name = curves.length === 1 && Array.isArray(input) ? param : `${param}.segments[${i}]`;
-    const d = curveDimension(fn, name, curves[i], 1);
+    const name = single !== 0 ? param : `${param}.segments[${i}]`;
+    const d = single !== 0 ? single : curveDimension(fn, name, curves[i], 1);
     if (i === 0) dim = d;
     else if (d !== dim) typeError(fn, name, `${dim}D points like the first segment`, curves[i]);
     const n = curves[i].length;
