@@ -119,23 +119,39 @@ export interface SchedulerSystem {
   update(time: number): void;
 }
 
-const NOWHERE = 0;
-const ACTIVE = 1;
-const SLEEPING = 2;
-/** Added while the active array is being sampled (from `onError`): joins it after the pass. */
-const LATE = 3;
-// Tween._state: where (above) in bits 0–1, then three flags.
-const WHERE = 3;
-const PENDING_PLAY = 4;
-const STARTED = 8;
-const IN_EFFECT = 16;
+// The integer constants of the hot paths are TypeScript enums, not module constants: esbuild
+// (the build, tsx, vitest) writes each enum member as its number, while a module constant is a
+// variable of the module's context that optimised code loads, type-checks and untags at every
+// use (a `var` in a bundle; a `const` is folded only into code specialised to its context, which
+// on-stack-replaced code is not). The sampling loop read 18 of them: 9-12 ns per tween instead
+// of 5.5.
 
-const EV_START = 1;
-const EV_REPEAT = 2;
-const EV_UPDATE = 4;
-const EV_COMPLETE = 8;
-/** The events of a tween's first sample after a play. */
-const FIRST = EV_START | EV_UPDATE;
+/** Where a tween is: `Tween._state` bits 0–1. */
+enum Where {
+  NOWHERE = 0,
+  ACTIVE = 1,
+  SLEEPING = 2,
+  /** Added while the active array is being sampled (from `onError`): joins it after the pass. */
+  LATE = 3,
+}
+
+/** `Tween._state`: its Where under WHERE, and three flags above. */
+enum State {
+  WHERE = 3,
+  PENDING_PLAY = 4,
+  STARTED = 8,
+  IN_EFFECT = 16,
+}
+
+/** Callback events, as bits. */
+enum Ev {
+  START = 1,
+  REPEAT = 2,
+  UPDATE = 4,
+  COMPLETE = 8,
+  /** The events of a tween's first sample after a play. */
+  FIRST = START | UPDATE,
+}
 
 const FORWARD: ComputeTimingOptions = { playbackRate: 1 };
 const BACKWARD: ComputeTimingOptions = { playbackRate: -1 };
@@ -144,34 +160,42 @@ const BACKWARD_CHROMIUM: ComputeTimingOptions = { playbackRate: -1, compat: 'chr
 
 type BeforeFlagEasing = (x: number, before?: boolean) => number;
 
-// One row of the active array's struct of arrays.
-const F_START = 0;
-const F_RATE = 1;
-const F_LO = 2;
-const F_HI = 3;
-const F_DELAY = 4;
-const F_DURATION = 5;
-const F_ITERATION_START = 6;
-const F_ACTIVE_DURATION = 7;
-const F_A = 8;
-const F_B = 9;
-const F_ITERATION = 10;
-/** 0: full path next time; else 1 | direction << 1 | listened events << 3 | PLAIN_ROW | PLAIN. */
-const F_FLAGS = 11;
-const STRIDE = 12;
 /**
- * Row flag of a plain row: an inline property, direction `normal`, iterationStart 0,
- * iterations ≥ 1 and the before-active boundary equal to the delay (delay ≥ 0, endTime ≥ delay).
- * Above the event bits, so `events &= flags >> 3` is unchanged.
+ * One row of the active array's struct of arrays: each field's index (0, 1, …, in order), and
+ * STRIDE, the doubles a row.
  */
-const PLAIN_ROW = 1 << 8;
-/** A plain row whose last sampled iteration is 0: its sample takes the plain path. */
-const PLAIN = 1 << 9;
-/**
- * The row of an inline tween (`animate`) not yet sampled: its first sample resolves its pending
- * play right there (the full path's `_resolvePending`) and goes on in the fast path.
- */
-const PENDING = 1 << 10;
+enum Row {
+  START,
+  RATE,
+  LO,
+  HI,
+  DELAY,
+  DURATION,
+  ITERATION_START,
+  ACTIVE_DURATION,
+  A,
+  B,
+  ITERATION,
+  /** 0: full path next time; else 1 | direction << 1 | listened events << 3 | Flag bits. */
+  FLAGS,
+  STRIDE,
+}
+
+/** Bits of a row's FLAGS above the event bits (so `events &= flags >> 3` is unchanged). */
+enum Flag {
+  /**
+   * A plain row: an inline property, direction `normal`, iterationStart 0, iterations ≥ 1 and
+   * the before-active boundary equal to the delay (delay ≥ 0, endTime ≥ delay).
+   */
+  PLAIN_ROW = 1 << 8,
+  /** A plain row whose last sampled iteration is 0: its sample takes the plain path. */
+  PLAIN = 1 << 9,
+  /**
+   * The row of an inline tween (`animate`) not yet sampled: its first sample resolves its
+   * pending play right there (the full path's `_resolvePending`) and goes on in the fast path.
+   */
+  PENDING = 1 << 10,
+}
 
 /** The row's direction code: normal 0, reverse 1, alternate 2, alternate-reverse 3. */
 function directionCode(direction: NormalizedTiming['direction']): number {
@@ -299,10 +323,10 @@ export class Tween {
   /** @internal */ _previous = Number.NaN;
 
   /**
-   * @internal Where the scheduler keeps it (NOWHERE, ACTIVE, SLEEPING, LATE: bits 0–1) and the
-   * flags PENDING_PLAY, STARTED and IN_EFFECT, in one small integer (one field, not four).
+   * @internal Where the scheduler keeps it (a `Where`, bits 0–1) and the flags PENDING_PLAY,
+   * STARTED and IN_EFFECT of `State`, in one small integer (one field, not four).
    */
-  _state = NOWHERE;
+  _state: number = Where.NOWHERE;
   /** @internal */ _index = -1;
 
   // Sampling state.
@@ -311,31 +335,31 @@ export class Tween {
 
   /** @internal Where the scheduler keeps it. */
   get _where(): number {
-    return this._state & WHERE;
+    return this._state & State.WHERE;
   }
   set _where(where: number) {
-    this._state = (this._state & ~WHERE) | where;
+    this._state = (this._state & ~State.WHERE) | where;
   }
   /** @internal A play is waiting for the next tick to resolve its start time. */
   get _pendingPlay(): boolean {
-    return (this._state & PENDING_PLAY) !== 0;
+    return (this._state & State.PENDING_PLAY) !== 0;
   }
   set _pendingPlay(on: boolean) {
-    this._state = on ? this._state | PENDING_PLAY : this._state & ~PENDING_PLAY;
+    this._state = on ? this._state | State.PENDING_PLAY : this._state & ~State.PENDING_PLAY;
   }
   /** @internal onStart was queued since the last play. */
   get _started(): boolean {
-    return (this._state & STARTED) !== 0;
+    return (this._state & State.STARTED) !== 0;
   }
   set _started(on: boolean) {
-    this._state = on ? this._state | STARTED : this._state & ~STARTED;
+    this._state = on ? this._state | State.STARTED : this._state & ~State.STARTED;
   }
   /** @internal The effect has written and not been cleared since. */
   get _inEffect(): boolean {
-    return (this._state & IN_EFFECT) !== 0;
+    return (this._state & State.IN_EFFECT) !== 0;
   }
   set _inEffect(on: boolean) {
-    this._state = on ? this._state | IN_EFFECT : this._state & ~IN_EFFECT;
+    this._state = on ? this._state | State.IN_EFFECT : this._state & ~State.IN_EFFECT;
   }
 
   /**
@@ -377,7 +401,7 @@ export class Tween {
   }
   /** Called on the tick the tween first enters its active phase after `play()`. */
   set onStart(callback: TweenCallback | undefined) {
-    this._listen(EV_START, callback);
+    this._listen(Ev.START, callback);
     this._more().onStart = callback;
   }
   get onUpdate(): TweenCallback | undefined {
@@ -385,7 +409,7 @@ export class Tween {
   }
   /** Called on every tick on which the tween wrote its effect. */
   set onUpdate(callback: TweenCallback | undefined) {
-    this._listen(EV_UPDATE, callback);
+    this._listen(Ev.UPDATE, callback);
     this._more().onUpdate = callback;
   }
   get onRepeat(): TweenCallback | undefined {
@@ -393,7 +417,7 @@ export class Tween {
   }
   /** Called on a tick on which the current iteration changed while the tween was active. */
   set onRepeat(callback: TweenCallback | undefined) {
-    this._listen(EV_REPEAT, callback);
+    this._listen(Ev.REPEAT, callback);
     this._more().onRepeat = callback;
   }
   get onComplete(): TweenCallback | undefined {
@@ -401,7 +425,7 @@ export class Tween {
   }
   /** Called when the tween reaches its end (or its start when playing backwards), or on `finish()`. */
   set onComplete(callback: TweenCallback | undefined) {
-    this._listen(EV_COMPLETE, callback);
+    this._listen(Ev.COMPLETE, callback);
     this._more().onComplete = callback;
   }
 
@@ -699,10 +723,10 @@ export class Tween {
     const scheduler = this.scheduler;
     const x = this._x;
     if (x === undefined) return; // no callback and no promise
-    if (events & EV_START && x.onStart) scheduler._call(x.onStart, this);
-    if (events & EV_REPEAT && x.onRepeat) scheduler._call(x.onRepeat, this);
-    if (events & EV_UPDATE && x.onUpdate) scheduler._call(x.onUpdate, this);
-    if (events & EV_COMPLETE) {
+    if (events & Ev.START && x.onStart) scheduler._call(x.onStart, this);
+    if (events & Ev.REPEAT && x.onRepeat) scheduler._call(x.onRepeat, this);
+    if (events & Ev.UPDATE && x.onUpdate) scheduler._call(x.onUpdate, this);
+    if (events & Ev.COMPLETE) {
       if (x.onComplete) scheduler._call(x.onComplete, this);
       if (this.playState === 'finished') this._settle(true);
     }
@@ -755,7 +779,7 @@ export class Scheduler {
   private _sampling = false;
   private readonly _late: (Tween | null)[] = [];
   // The active array's struct-of-arrays copy, row i for _active[i] (see _setFast).
-  private _data = new Float64Array(64 * STRIDE);
+  private _data = new Float64Array(64 * Row.STRIDE);
   private readonly _easings: BeforeFlagEasing[] = [];
   private readonly _targets: (Record<string, unknown> | null)[] = [];
   private readonly _keys: string[] = [];
@@ -879,8 +903,8 @@ export class Scheduler {
   /**
    * `animate`'s common case, `{ key: [a, b] }` played forwards without callbacks, with no
    * KeyframeEffect (made only when needed: `_materialize`): the tween plays (web-animations-1
-   * §4.4.4 from idle: hold time 0, pending) and its row is filled now, flagged PENDING, so that
-   * its first sample resolves the start time and writes in the fast path. Same state and
+   * §4.4.4 from idle: hold time 0, pending) and its row is filled now, flagged PENDING, so
+   * that its first sample resolves the start time and writes in the fast path. Same state and
    * values as `play(new KeyframeEffect(…))`.
    */
   private _animateInline(
@@ -899,8 +923,8 @@ export class Scheduler {
     tween._pendingPlay = true;
     this._add(tween);
     this._setFast(tween, target as Record<string, unknown>, key, pair[0], pair[1]);
-    const o = tween._index * STRIDE;
-    this._data[o + F_FLAGS] = (this._data[o + F_FLAGS] as number) | PENDING;
+    const o = tween._index * Row.STRIDE;
+    this._data[o + Row.FLAGS] = (this._data[o + Row.FLAGS] as number) | Flag.PENDING;
     return tween;
   }
 
@@ -910,13 +934,13 @@ export class Scheduler {
    */
   _materialize(tween: Tween): Effect {
     const i = tween._index;
-    const o = i * STRIDE;
+    const o = i * Row.STRIDE;
     const effect = inlineEffect(
       this._targets[i] as Record<string, unknown>,
       tween._t,
       this._keys[i] as string,
-      this._data[o + F_A] as number,
-      this._data[o + F_B] as number,
+      this._data[o + Row.A] as number,
+      this._data[o + Row.B] as number,
       tween._underlying,
     );
     tween._effect = effect;
@@ -938,8 +962,8 @@ export class Scheduler {
     if (tween._x === undefined) tween._previous = 0;
     else tween._updateFinished(false);
     const data = this._data;
-    data[o + F_START] = time;
-    data[o + F_FLAGS] = (data[o + F_FLAGS] as number) & ~PENDING;
+    data[o + Row.START] = time;
+    data[o + Row.FLAGS] = (data[o + Row.FLAGS] as number) & ~Flag.PENDING;
   }
 
   /**
@@ -1130,7 +1154,7 @@ export class Scheduler {
       for (let i = 0; i < late.length; i++) {
         const tween = late[i];
         if (tween === null || tween === undefined) continue;
-        tween._where = NOWHERE;
+        tween._where = Where.NOWHERE;
         this._add(tween);
       }
       late.length = 0;
@@ -1169,48 +1193,49 @@ export class Scheduler {
     const targets = this._targets;
     const keys = this._keys;
     for (let i = 0; i < this._count; i++) {
-      const o = i * STRIDE;
-      const flags = data[o + F_FLAGS] as number;
-      if ((flags & PLAIN) !== 0) {
+      const o = i * Row.STRIDE;
+      const flags = data[o + Row.FLAGS] as number;
+      if ((flags & Flag.PLAIN) !== 0) {
         // The general body below in iteration 0 of a plain row. lo = delay, and local > delay
         // iff local − delay > 0 (an exact sign), local = delay iff it is 0. overall < 1 implies
         // activeTime < duration ≤ activeDuration (iterations ≥ 1, rounding is monotonic) and
         // floor(overall) = 0 = the stored iteration; `+ 0` is the iteration start.
-        const rate = data[o + F_RATE] as number;
-        const local = (time - (data[o + F_START] as number)) * rate;
-        const activeTime = local - (data[o + F_DELAY] as number);
+        const rate = data[o + Row.RATE] as number;
+        const local = (time - (data[o + Row.START] as number)) * rate;
+        const activeTime = local - (data[o + Row.DELAY] as number);
         if (
           (activeTime > 0 || (activeTime === 0 && rate > 0)) &&
-          local < (data[o + F_HI] as number)
+          local < (data[o + Row.HI] as number)
         ) {
-          const overall = activeTime / (data[o + F_DURATION] as number) + 0;
+          const overall = activeTime / (data[o + Row.DURATION] as number) + 0;
           if (overall < 1) {
             const progress = (easings[i] as BeforeFlagEasing)(overall, false);
             (targets[i] as Record<string, unknown>)[keys[i] as string] =
-              (data[o + F_A] as number) * (1 - progress) + (data[o + F_B] as number) * progress;
-            if (((flags >> 3) & EV_UPDATE) !== 0) this._enqueue(active[i] as Tween, EV_UPDATE);
+              (data[o + Row.A] as number) * (1 - progress) + (data[o + Row.B] as number) * progress;
+            if (((flags >> 3) & Ev.UPDATE) !== 0) this._enqueue(active[i] as Tween, Ev.UPDATE);
             continue;
           }
         }
       }
       if (flags !== 0) {
-        if ((flags & PENDING) !== 0) {
+        if ((flags & Flag.PENDING) !== 0) {
           this._resolveInline(active[i] as Tween, o);
           i--;
           continue;
         }
-        const local = (time - (data[o + F_START] as number)) * (data[o + F_RATE] as number);
+        const local = (time - (data[o + Row.START] as number)) * (data[o + Row.RATE] as number);
         // web-animations-1 §4.8–§4.10 in the active phase, spec rules (equal to computeTiming).
-        const activeTime = local - (data[o + F_DELAY] as number);
-        const lo = data[o + F_LO] as number;
+        const activeTime = local - (data[o + Row.DELAY] as number);
+        const lo = data[o + Row.LO] as number;
         // At local = lo the phase is active playing forwards, before playing backwards.
         if (
-          (local > lo || (local === lo && (data[o + F_RATE] as number) > 0)) &&
-          local < (data[o + F_HI] as number) &&
-          activeTime < (data[o + F_ACTIVE_DURATION] as number)
+          (local > lo || (local === lo && (data[o + Row.RATE] as number) > 0)) &&
+          local < (data[o + Row.HI] as number) &&
+          activeTime < (data[o + Row.ACTIVE_DURATION] as number)
         ) {
           const overall =
-            activeTime / (data[o + F_DURATION] as number) + (data[o + F_ITERATION_START] as number);
+            activeTime / (data[o + Row.DURATION] as number) +
+            (data[o + Row.ITERATION_START] as number);
           // overall ≥ 0 and finite here, where overall − floor(overall) is exact and equals the
           // spec's overall % 1 (a C call in V8) bit for bit.
           const iteration = Math.floor(overall);
@@ -1219,17 +1244,17 @@ export class Scheduler {
           const reversed = d === 1 || (d > 1 && (iteration % 2 !== 0) === (d === 2));
           const progress = (easings[i] as BeforeFlagEasing)(reversed ? 1 - simple : simple, false);
           const target = targets[i] as Record<string, unknown> | null;
-          let events = EV_UPDATE;
-          if (iteration !== data[o + F_ITERATION]) {
-            data[o + F_ITERATION] = iteration;
-            if ((flags & PLAIN_ROW) !== 0) {
-              data[o + F_FLAGS] = iteration === 0 ? flags | PLAIN : flags & ~PLAIN;
+          let events: number = Ev.UPDATE;
+          if (iteration !== data[o + Row.ITERATION]) {
+            data[o + Row.ITERATION] = iteration;
+            if ((flags & Flag.PLAIN_ROW) !== 0) {
+              data[o + Row.FLAGS] = iteration === 0 ? flags | Flag.PLAIN : flags & ~Flag.PLAIN;
             }
             events = this._newIteration(active[i] as Tween, iteration);
           }
-          if (target !== null && events !== FIRST) {
+          if (target !== null && events !== Ev.FIRST) {
             target[keys[i] as string] =
-              (data[o + F_A] as number) * (1 - progress) + (data[o + F_B] as number) * progress;
+              (data[o + Row.A] as number) * (1 - progress) + (data[o + Row.B] as number) * progress;
           } else if (!this._applyFast(i, progress, iteration, reversed)) {
             i--;
             continue;
@@ -1249,10 +1274,10 @@ export class Scheduler {
    */
   private _newIteration(tween: Tween, iteration: number): number {
     tween._iteration = iteration;
-    if (tween._started) return EV_UPDATE | EV_REPEAT;
+    if (tween._started) return Ev.UPDATE | Ev.REPEAT;
     tween._started = true;
     tween._inEffect = true;
-    return FIRST;
+    return Ev.FIRST;
   }
 
   /**
@@ -1267,15 +1292,19 @@ export class Scheduler {
         // An inline tween's first write: KeyframeEffect.apply's, with the row's values.
         const target = this._targets[i] as Record<string, unknown>;
         const key = this._keys[i] as string;
-        const o = i * STRIDE;
+        const o = i * Row.STRIDE;
         if (tween._underlying === undefined) {
           const current = target[key];
           tween._underlying = typeof current === 'number' ? current : 0;
         }
-        target[key] = lerp(this._data[o + F_A] as number, this._data[o + F_B] as number, progress);
+        target[key] = lerp(
+          this._data[o + Row.A] as number,
+          this._data[o + Row.B] as number,
+          progress,
+        );
         return true;
       }
-      const forwards = (this._data[i * STRIDE + F_RATE] as number) >= 0;
+      const forwards = (this._data[i * Row.STRIDE + Row.RATE] as number) >= 0;
       effect.apply(progress, iteration, forwards !== reversed);
       return true;
     } catch (error) {
@@ -1323,31 +1352,31 @@ export class Scheduler {
     b: number,
   ): void {
     const i = tween._index;
-    const o = i * STRIDE;
+    const o = i * Row.STRIDE;
     const data = this._data;
-    data[o + F_START] = tween._start;
-    data[o + F_RATE] = tween._rate;
+    data[o + Row.START] = tween._start;
+    data[o + Row.RATE] = tween._rate;
     const t = tween._t;
-    data[o + F_LO] = beforeActive(t);
-    data[o + F_HI] = activeAfter(t);
-    data[o + F_DELAY] = t.delay;
-    data[o + F_DURATION] = t.duration;
-    data[o + F_ITERATION_START] = t.iterationStart;
-    data[o + F_ACTIVE_DURATION] = t.activeDuration;
-    data[o + F_A] = a;
-    data[o + F_B] = b;
-    data[o + F_ITERATION] = tween._iteration;
+    data[o + Row.LO] = beforeActive(t);
+    data[o + Row.HI] = activeAfter(t);
+    data[o + Row.DELAY] = t.delay;
+    data[o + Row.DURATION] = t.duration;
+    data[o + Row.ITERATION_START] = t.iterationStart;
+    data[o + Row.ACTIVE_DURATION] = t.activeDuration;
+    data[o + Row.A] = a;
+    data[o + Row.B] = b;
+    data[o + Row.ITERATION] = tween._iteration;
     const plain =
       target !== null &&
       t.direction === 'normal' &&
       t.iterationStart === 0 &&
       t.iterations >= 1 &&
       beforeActive(t) === t.delay;
-    data[o + F_FLAGS] =
+    data[o + Row.FLAGS] =
       1 |
       (directionCode(t.direction) << 1) |
       ((tween._x?.listens ?? 0) << 3) |
-      (plain ? PLAIN_ROW | (tween._iteration === 0 ? PLAIN : 0) : 0);
+      (plain ? Flag.PLAIN_ROW | (tween._iteration === 0 ? Flag.PLAIN : 0) : 0);
     this._easings[i] = t.easing;
     this._targets[i] = target;
     this._keys[i] = key;
@@ -1355,7 +1384,7 @@ export class Scheduler {
 
   /** @internal The tween's cached row is stale: its next sample takes the full path. */
   _unfast(tween: Tween): void {
-    if (tween._where === ACTIVE) this._data[tween._index * STRIDE + F_FLAGS] = 0;
+    if (tween._where === Where.ACTIVE) this._data[tween._index * Row.STRIDE + Row.FLAGS] = 0;
   }
 
   /**
@@ -1398,13 +1427,13 @@ export class Scheduler {
         const forwardsIteration = out.currentDirection !== 'reverse';
         effect.apply(progress, iteration, !backwards === forwardsIteration);
         tween._inEffect = true;
-        events |= EV_UPDATE;
+        events |= Ev.UPDATE;
         if (out.phase === 'active') {
           if (!tween._started) {
             tween._started = true;
-            events |= EV_START;
+            events |= Ev.START;
           } else if (iteration !== tween._iteration) {
-            events |= EV_REPEAT;
+            events |= Ev.REPEAT;
           }
           tween._iteration = iteration;
         }
@@ -1416,7 +1445,7 @@ export class Scheduler {
     const state = tween.playState;
     let leaves = false;
     if (state === 'finished') {
-      events |= EV_COMPLETE;
+      events |= Ev.COMPLETE;
       this._remove(tween);
       leaves = true;
     } else if (state !== 'running' || rate === 0) {
@@ -1441,7 +1470,7 @@ export class Scheduler {
     }
     const x = tween._x;
     if (x === undefined) return leaves; // no callback, no promise: nothing to queue
-    events &= x.listens | EV_COMPLETE;
+    events &= x.listens | Ev.COMPLETE;
     if (events !== 0) this._enqueue(tween, events);
     return leaves;
   }
@@ -1454,7 +1483,8 @@ export class Scheduler {
     }
     this._ticking = true;
     try {
-      if (tween._where === SLEEPING) this._remove(tween); // off the heap before it joins the array
+      // Off the heap before it joins the array.
+      if (tween._where === Where.SLEEPING) this._remove(tween);
       this._add(tween);
       this._sampleSlow(tween, this.time);
     } finally {
@@ -1547,31 +1577,31 @@ export class Scheduler {
    * empty row, and its first sample resolves the start time (`_sampleSlow`).
    */
   _enqueuePending(tween: Tween): void {
-    if (tween._where === SLEEPING) this._remove(tween);
-    if (tween._where === NOWHERE) this._add(tween);
+    if (tween._where === Where.SLEEPING) this._remove(tween);
+    if (tween._where === Where.NOWHERE) this._add(tween);
     else this._unfast(tween);
   }
 
   /** @internal The tween must be sampled on the next tick (it changed). */
   _resample(tween: Tween): void {
     this._unfast(tween);
-    if (tween._where === SLEEPING) this._remove(tween);
-    if (tween._where === NOWHERE) {
+    if (tween._where === Where.SLEEPING) this._remove(tween);
+    if (tween._where === Where.NOWHERE) {
       if (tween.playState === 'idle') return;
       this._add(tween);
     }
   }
 
   private _add(tween: Tween): void {
-    if (tween._where === ACTIVE || tween._where === LATE) return;
+    if (tween._where === Where.ACTIVE || tween._where === Where.LATE) return;
     if (this._sampling) {
-      tween._where = LATE;
+      tween._where = Where.LATE;
       tween._index = this._late.length;
       this._late.push(tween);
       return;
     }
     const i = this._count++;
-    tween._where = ACTIVE;
+    tween._where = Where.ACTIVE;
     tween._index = i;
     const easing = tween._t.easing;
     if (i < this._active.length) {
@@ -1583,16 +1613,16 @@ export class Scheduler {
       this._targets.push(null);
       this._keys.push('');
     }
-    if ((i + 1) * STRIDE > this._data.length) this._reserve(i + 1);
-    this._data[i * STRIDE + F_FLAGS] = 0;
+    if ((i + 1) * Row.STRIDE > this._data.length) this._reserve(i + 1);
+    this._data[i * Row.STRIDE + Row.FLAGS] = 0;
     this._wakeClock();
   }
 
   /** Grows `_data` (at least doubling it) to hold `rows` rows: one copy for a whole batch of adds. */
   private _reserve(rows: number): void {
     const data = this._data;
-    if (rows * STRIDE <= data.length) return;
-    const grown = new Float64Array(Math.max(rows * STRIDE, data.length * 2));
+    if (rows * Row.STRIDE <= data.length) return;
+    const grown = new Float64Array(Math.max(rows * Row.STRIDE, data.length * 2));
     grown.set(data);
     this._data = grown;
   }
@@ -1600,10 +1630,10 @@ export class Scheduler {
   /** @internal Takes a tween out of whichever list holds it (a stale handle is a no-op). */
   _remove(tween: Tween): void {
     const where = tween._where;
-    if (where === NOWHERE) return;
+    if (where === Where.NOWHERE) return;
     const index = tween._index;
-    if (where === SLEEPING) this._heapRemove(index);
-    else if (where === LATE) this._late[index] = null;
+    if (where === Where.SLEEPING) this._heapRemove(index);
+    else if (where === Where.LATE) this._late[index] = null;
     else {
       const list = this._active;
       if (list[index] !== tween) return;
@@ -1616,21 +1646,25 @@ export class Scheduler {
         this._easings[index] = this._easings[lastIndex] as BeforeFlagEasing;
         this._targets[index] = this._targets[lastIndex] as Record<string, unknown> | null;
         this._keys[index] = this._keys[lastIndex] as string;
-        this._data.copyWithin(index * STRIDE, lastIndex * STRIDE, lastIndex * STRIDE + STRIDE);
+        this._data.copyWithin(
+          index * Row.STRIDE,
+          lastIndex * Row.STRIDE,
+          lastIndex * Row.STRIDE + Row.STRIDE,
+        );
       }
       list[lastIndex] = null;
       this._easings[lastIndex] = idle;
       this._targets[lastIndex] = null;
       this._keys[lastIndex] = '';
     }
-    tween._where = NOWHERE;
+    tween._where = Where.NOWHERE;
     tween._index = -1;
   }
 
   // A binary min-heap of sleepers on their wake times, which sit in `_wakes` (a double array:
   // no boxed number per tween); each tween knows its index, so removal is O(log n).
   private _heapPush(tween: Tween, wake: number): void {
-    tween._where = SLEEPING;
+    tween._where = Where.SLEEPING;
     this._heap.push(tween);
     this._wakes.push(wake);
     this._siftUp(this._heap.length - 1, tween, wake);
@@ -1639,7 +1673,7 @@ export class Scheduler {
   private _heapPop(): Tween {
     const top = this._heap[0] as Tween;
     this._heapRemove(0);
-    top._where = NOWHERE;
+    top._where = Where.NOWHERE;
     top._index = -1;
     return top;
   }
