@@ -903,11 +903,13 @@ class ArcTable<P extends Point> implements ArcLength<P> {
     this.#tab = tab;
     this.#segS = segS;
     this.#segFirst = segFirst;
-    // Bucket k holds the interval containing s = k·L/G: a lookup is one multiply and a short walk.
+    // Bucket k holds the interval containing s = k·L/G: a lookup is one multiply and a short walk
+    // (a rounding either way at a bucket's edge moves s by an ulp, and u clamps to the interval).
     const G = Math.max(N, 1);
     const bucket = doubles(G);
+    const step = L / G;
     for (let k = 0, i = 0; k < G; k++) {
-      const s = (k * L) / G;
+      const s = k * step;
       while (i + 1 < N && tab[ROW * i + ROW] <= s) i++;
       bucket[k] = i;
     }
