@@ -221,12 +221,13 @@ for (const contender of contenders) {
   const build = buildLoop(contender.name);
   const first = firstLoop(contender.name);
   const built: Easing[] = new Array(CURVES).fill(floorFactory(0, 0, 1, 1));
-  // Warm-up.
+  // Warm-up. Construction needs tens of thousands of calls before it settles (the first rounds
+  // after 200 were 5–30× the steady state, so a 15-round median sometimes landed on them).
+  const repeat = contender.name.startsWith('GSAP') ? 1 : BUILD_REPEAT;
   hot(hotF, xs.subarray(0, 100_000));
   many(fs.slice(0, 100), xs);
-  build(contender.make, curves, built.slice(0, 200));
-  first(contender.make, curves, built.slice(0, 200));
-  const repeat = contender.name.startsWith('GSAP') ? 1 : BUILD_REPEAT;
+  for (let k = 0; k < 5 * repeat; k++) build(contender.make, curves, built);
+  for (let k = 0; k < 5 * repeat; k++) first(contender.make, curves, built);
   const tHot: number[] = [];
   const tMany: number[] = [];
   const tBuild: number[] = [];
