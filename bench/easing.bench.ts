@@ -224,8 +224,11 @@ for (const contender of contenders) {
   // Warm-up. Construction needs tens of thousands of calls before it settles (the first rounds
   // after 200 were 5–30× the steady state, so a 15-round median sometimes landed on them).
   const repeat = contender.name.startsWith('GSAP') ? 1 : BUILD_REPEAT;
-  hot(hotF, xs.subarray(0, 100_000));
-  many(fs.slice(0, 100), xs);
+  // Many short calls, not one long one: a long call runs in on-stack-replacement code, and the
+  // loop's regular optimised code (what every later call runs) was then compiled at some round
+  // or other, so most rounds measured OSR code (12–13 ns for ours, 10 ns once compiled).
+  for (let k = 0; k < 40; k++) hot(hotF, xs.subarray(0, 5000));
+  for (let k = 0; k < 40; k++) many(fs.slice(0, 5), xs);
   for (let k = 0; k < 5 * repeat; k++) build(contender.make, curves, built);
   for (let k = 0; k < 5 * repeat; k++) first(contender.make, curves, built);
   const tHot: number[] = [];
