@@ -6,7 +6,8 @@
 // Each script is first bundled by esbuild (the peers stay external) next to its source, so that
 // its relative paths hold, and run as plain JavaScript. Not through tsx: tsx compiles with
 // esbuild's keepNames, which wraps every named function expression in a `__name(fn, "name")`
-// call, i.e. an Object.defineProperty each time such a closure is created (≈ 0.5 µs here). No
+// call, i.e. an Object.defineProperty each time such a closure is created (0.25–0.5 µs here;
+// `node bench/repro/keep-names-cost.mjs`). No
 // bundler does that to a user's build, and it made construction look 5–10× slower than it is
 // (cubicBezier's chromium mode: ≈ 900 ns through tsx, ≈ 130 ns as built).
 import { spawnSync } from 'node:child_process';

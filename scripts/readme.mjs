@@ -55,8 +55,8 @@ const benchReadme = `${[
 
 \`npm run bench\` runs every \`bench/*.bench.ts\` in its own Node process (\`npm run bench -- easing\`
 runs one), bundled by esbuild and run as plain JavaScript, as a user's bundler would ship it (not
-through tsx, whose keepNames wraps every named closure in a \`__name\` call that costs ≈ 0.5 µs
-each time one is created). Each puts casteljau beside its peers in one process, on the same pre-generated inputs,
+through tsx, whose keepNames wraps every named closure in a \`__name\` call that costs 0.25–0.5 µs
+each time one is created, \`bench/repro/keep-names-cost.mjs\`). Each puts casteljau beside its peers in one process, on the same pre-generated inputs,
 checks every contender's values before timing it, and prints ns per call and ratios. The tables
 below are the latest runs, each with the command that produced it; they were taken on a shared
 2-core machine, so compare ratios within one table, not absolute times across tables.`,
