@@ -50,6 +50,14 @@ const budgets = [
     "import { elasticOutIn } from 'casteljau/presets'; export { elasticOutIn };",
     300,
   ],
+  // A cubic-bezier stand-in is a preset too, and it brings the cubic-bezier engine with it (the
+  // engine's own budget is the first row), so it misses the per-preset target by that much.
+  [
+    'one stand-in (easeInSine)',
+    "import { easeInSine } from 'casteljau/presets'; export { easeInSine };",
+    300,
+    3070,
+  ],
   ['spring', "import { spring } from 'casteljau/presets'; export { spring };", null],
   ['toLinear', "import { toLinear } from 'casteljau/presets'; export { toLinear };", null],
   ['casteljau/bezier (all)', "export * from 'casteljau/bezier';", null],
