@@ -31,15 +31,17 @@ const budgets = [
     'cubicBezier alone',
     "import { cubicBezier } from 'casteljau/easing'; export { cubicBezier };",
     1000,
-    2965,
+    // 2914 B until 13 Dec; +189 B for the flat-end solve that takes ease-in and ease-out from
+    // 120–160 ns to about 45 ns a call in the tenth of [0, 1] next to their flat end.
+    3260,
   ],
-  ['casteljau/easing (all)', "export * from 'casteljau/easing';", 3500, 9650],
+  ['casteljau/easing (all)', "export * from 'casteljau/easing';", 3500, 10010],
   [
     'one preset (cubicOut)',
     "import { cubicOut } from 'casteljau/presets'; export { cubicOut };",
     300,
   ],
-  ['casteljau/presets (all)', "export * from 'casteljau/presets';", 3000, 9919],
+  ['casteljau/presets (all)', "export * from 'casteljau/presets';", 3000, 10100],
   [
     'one preset (elasticOut)',
     "import { elasticOut } from 'casteljau/presets'; export { elasticOut };",
@@ -56,7 +58,7 @@ const budgets = [
     'one stand-in (easeInSine)',
     "import { easeInSine } from 'casteljau/presets'; export { easeInSine };",
     300,
-    3070,
+    3280,
   ],
   ['spring', "import { spring } from 'casteljau/presets'; export { spring };", null],
   ['toLinear', "import { toLinear } from 'casteljau/presets'; export { toLinear };", null],

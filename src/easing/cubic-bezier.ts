@@ -149,6 +149,41 @@ function table(k: readonly number[]): number[] {
 }
 
 /**
+ * y near a flat end, x1 = 0 or x2 = 1 (ease-out, ease-in), within FLAT_END of it: there t(x)
+ * behaves like √x, which the cells' polynomials in x follow poorly (their steps are rejected,
+ * and the first cell has none). In the end's own frame, x̃(s) = (a·s + b)·s² = v with v = x or
+ * 1 − x (exact there) and b = 3·x2 (or 3·(1 − x1)) > 0: two Halley steps from the series start,
+ * the second accepted by the test of ACCEPT. Every term of the residual is O(v), so it keeps its
+ * relative accuracy however small the slope (a cell's Taylor form about a distant node would
+ * lose ~1e-17 absolute to rounding: 1e-14 in t at a slope of 1e-3). NaN elsewhere, or when the
+ * step is not accepted (then the cells and the safeguarded solve take over).
+ */
+function flatEndValue(y1: number, y2: number, T: readonly number[], x: number): number {
+  const start = x < FLAT_END && T[2] === 0;
+  if (!start && !(x > 1 - FLAT_END && T[7] === 0)) return Number.NaN;
+  const v = start ? x : 1 - x;
+  const a = T[start ? 0 : 5] as number;
+  const b = T[start ? 1 : 6] as number;
+  // The start: three terms of the inverse series t = z·(1 − ρz/2 + 5(ρz)²/8 − …), z = √(v/b),
+  // ρ = a/b (Lagrange inversion of z = t·√(1 + ρt)); its error, O((ρz)³), is left to the steps.
+  const z = Math.sqrt(v / b);
+  const r = (a / b) * z;
+  let s = z * (1 + r * ((5 / 8) * r - 0.5));
+  let step = 0;
+  for (let i = 0; i < 2; i++) {
+    const f = (a * s + b) * s * s - v;
+    const d = (3 * a * s + 2 * b) * s;
+    step = (f * d) / (d * d - f * (3 * a * s + b));
+    s -= step;
+  }
+  if (!accepted(step, s)) return Number.NaN;
+  return toFinite(start ? bernstein(y1, y2, s) : 1 - bernstein(1 - y2, 1 - y1, s));
+}
+
+/** The flat-end solve's reach from an end (`flatEndValue`): the three cells next to it. */
+const FLAT_END = 3 / 32;
+
+/**
  * Cell o's quintic guess of u = t − t_k at w = x − X: w·(g1 + w·g2 + w²·(g3 + w·g4 + w²·g5)),
  * in Estrin's order (a shorter dependency chain than Horner's: ≈ 8 % off a call).
  */
@@ -202,6 +237,7 @@ const REJECT = 4;
  * y for every input that the one-step path of `exactEasing` does not answer, from the curve's
  * control values k and its table T:
  * - at the ends and outside [0, 1], the end-tangent lines (NaN for NaN);
+ * - inside, near a flat end, two Halley steps in the end's own frame (`flatEndValue`);
  * - inside, a second Halley step when the first was not accepted;
  * - else the flat-inflection solve, or the safeguarded solve from the nearer end.
  *
@@ -229,6 +265,9 @@ function rest(k: readonly number[], T: readonly number[], x: number): number {
   }
   let t = -1;
   if (x > TINY && x < 1 - TINY) {
+    // Near a flat end the cells' guesses are poor or missing: the end's own series first.
+    const flat = flatEndValue(y1, y2, T, x);
+    if (!Number.isNaN(flat)) return flat;
     const o = HEAD + STRIDE * ((x * CELLS) | 0);
     const w = x - (T[o] as number);
     let u = halley(T, o, w, guess(T, o, w));
@@ -485,8 +524,9 @@ function solveInflection(T: readonly number[], x: number): number {
  * t ≈ t(k/32), the Taylor coefficients of x(t) there (x(t_k) to ~1e-17 absolute near both ends,
  * from the mirrored curve above t = 1/2) and the quintic Hermite interpolant of the inverse
  * t(x). A call takes its cell's guess and one Halley step on the node's Taylor form, accepted
- * when the step is ≤ 2^-20·t(1 − t) (else a second step); otherwise (flat ends, a flat interior
- * inflection, the last 2^-20 at either end) a safeguarded Halley iteration that keeps a
+ * when the step is ≤ 2^-20·t(1 − t) (else a second step). Within 3/32 of a flat end (x1 = 0 or
+ * x2 = 1) the solve runs in the end's own frame from its √x series. Otherwise (a rejected step,
+ * a flat interior inflection, the last 2^-20 at either end) a safeguarded Halley iteration that keeps a
  * bracket, stops on the step in t (never on a residual in x), runs on the mirrored curve above
  * x = 1/2, starts from the dominant-term balance near the ends, and uses a double-double
  * residual around a flat inflection. y(t) is evaluated in Bernstein form. Contract, measured

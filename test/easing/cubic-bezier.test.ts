@@ -147,6 +147,26 @@ describe('cubicBezier: accuracy against the correctly rounded reference', () => 
     expect(s.max, report('near ends', s)).toBeLessThanOrEqual(1e-12);
   });
 
+  it('flat ends (x1 = 0 or x2 = 1, as ease-out and ease-in): max |error| ≤ 1e-14', () => {
+    const rnd = prng(7);
+    const s = newStats();
+    for (let i = 0; i < 2000; i++) {
+      const atStart = i % 2 === 0;
+      const c: Curve = atStart
+        ? [0, -2 + 5 * rnd(), rnd(), -2 + 5 * rnd()]
+        : [rnd(), -2 + 5 * rnd(), 1, -2 + 5 * rnd()];
+      const f = cubicBezier(...c);
+      const ref = referenceCubicBezier(...c);
+      for (let k = 0; k < 100; k++) {
+        // Half of the inputs in the quarter next to the flat end, where its series is used.
+        const u = uniform53(rnd);
+        const x = k % 2 === 0 ? u : atStart ? u / 4 : 1 - u / 4;
+        record(s, Math.abs(f(x) - ref(x)), () => show(c, x));
+      }
+    }
+    expect(s.max, report('flat ends', s)).toBeLessThanOrEqual(1e-14);
+  });
+
   it('tiny x (1e-280 … 1e-20): relative error ≤ 1e-14, down where y is itself tiny', () => {
     const rnd = prng(6);
     const curves: Curve[] = [
