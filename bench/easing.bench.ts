@@ -177,10 +177,27 @@ const ONLY = process.env.ONLY?.split(',');
 /** Constructions per round: 10 × 1000 curves (GSAP's CustomEase, ~50 µs each, gets 1 × 1000). */
 const BUILD_REPEAT = 10;
 
-for (const contender of contenders) {
-  if (ONLY && contender !== contenders[0] && !ONLY.some((p) => contender.name.startsWith(p))) {
-    continue;
-  }
+/** Everything one contender needs for its timed rounds, prepared (and checked) in advance. */
+interface Prepared {
+  name: string;
+  make: Factory;
+  hotF: Easing;
+  fs: Easing[];
+  hot: HotLoop;
+  many: ManyLoop;
+  build: BuildLoop;
+  first: FirstLoop;
+  built: Easing[];
+  repeat: number;
+  errHot: number;
+  errMany: number;
+  tHot: number[];
+  tMany: number[];
+  tBuild: number[];
+  tFirst: number[];
+}
+
+function prepare(contender: (typeof contenders)[number]): Prepared {
   const hotF = contender.make(...HOT);
   const fs: Easing[] = [];
   for (let c = 0; c < CURVES; c++) {
@@ -215,51 +232,86 @@ for (const contender of contenders) {
   if (contender.exact && !(errHot <= 1e-13 && errMany <= 1e-13)) {
     throw new Error(`${contender.name}: max errors ${errHot} / ${errMany} exceed 1e-13`);
   }
-
-  const hot = hotLoop(contender.name);
-  const many = manyLoop(contender.name);
-  const build = buildLoop(contender.name);
-  const first = firstLoop(contender.name);
-  const built: Easing[] = new Array(CURVES).fill(floorFactory(0, 0, 1, 1));
+  const p: Prepared = {
+    name: contender.name,
+    make: contender.make,
+    hotF,
+    fs,
+    hot: hotLoop(contender.name),
+    many: manyLoop(contender.name),
+    build: buildLoop(contender.name),
+    first: firstLoop(contender.name),
+    built: new Array(CURVES).fill(floorFactory(0, 0, 1, 1)),
+    repeat: contender.name.startsWith('GSAP') ? 1 : BUILD_REPEAT,
+    errHot,
+    errMany,
+    tHot: [],
+    tMany: [],
+    tBuild: [],
+    tFirst: [],
+  };
   // Warm-up. Construction needs tens of thousands of calls before it settles (the first rounds
   // after 200 were 5–30× the steady state, so a 15-round median sometimes landed on them).
-  const repeat = contender.name.startsWith('GSAP') ? 1 : BUILD_REPEAT;
   // Many short calls, not one long one: a long call runs in on-stack-replacement code, and the
   // loop's regular optimised code (what every later call runs) was then compiled at some round
   // or other, so most rounds measured OSR code (12–13 ns for ours, 10 ns once compiled).
-  for (let k = 0; k < 40; k++) hot(hotF, xs.subarray(0, 5000));
-  for (let k = 0; k < 40; k++) many(fs.slice(0, 5), xs);
-  for (let k = 0; k < 5 * repeat; k++) build(contender.make, curves, built);
-  for (let k = 0; k < 5 * repeat; k++) first(contender.make, curves, built);
-  const tHot: number[] = [];
-  const tMany: number[] = [];
-  const tBuild: number[] = [];
-  const tFirst: number[] = [];
-  let sink = 0;
+  for (let k = 0; k < 40; k++) p.hot(hotF, xs.subarray(0, 5000));
+  for (let k = 0; k < 40; k++) p.many(fs.slice(0, 5), xs);
+  for (let k = 0; k < 5 * p.repeat; k++) p.build(p.make, curves, p.built);
+  for (let k = 0; k < 5 * p.repeat; k++) p.first(p.make, curves, p.built);
+  return p;
+}
+
+let sink = 0;
+/** One timed round of every question for one contender. */
+function round(p: Prepared): void {
+  gc?.();
+  let t = now();
+  sink += p.hot(p.hotF, xs);
+  p.tHot.push(((now() - t) * 1e6) / N);
+  t = now();
+  sink += p.many(p.fs, xs);
+  p.tMany.push(((now() - t) * 1e6) / N);
+  t = now();
+  for (let k = 0; k < p.repeat; k++) sink += p.build(p.make, curves, p.built);
+  p.tBuild.push(((now() - t) * 1e6) / (CURVES * p.repeat));
+  t = now();
+  for (let k = 0; k < p.repeat; k++) sink += p.first(p.make, curves, p.built);
+  p.tFirst.push(((now() - t) * 1e6) / (CURVES * p.repeat));
+}
+
+const chosen = contenders.filter(
+  (c, i) => !ONLY || i === 0 || ONLY.some((prefix) => c.name.startsWith(prefix)),
+);
+/**
+ * Round by round: every contender runs round r before any runs round r + 1 (in an order that
+ * rotates each round), so that a spell of interference from the shared machine's other jobs
+ * lands on all of them alike instead of on whichever contender's rounds it coincided with.
+ * SEQUENTIAL=1 runs each contender's rounds back to back instead (the layout before 13 Dec).
+ */
+const SEQUENTIAL = process.env.SEQUENTIAL === '1';
+const prepared: Prepared[] = [];
+for (const contender of chosen) {
+  const p = prepare(contender);
+  prepared.push(p);
+  if (SEQUENTIAL) for (let r = 0; r < ROUNDS; r++) round(p);
+}
+if (!SEQUENTIAL) {
   for (let r = 0; r < ROUNDS; r++) {
-    gc?.();
-    let t = now();
-    sink += hot(hotF, xs);
-    tHot.push(((now() - t) * 1e6) / N);
-    t = now();
-    sink += many(fs, xs);
-    tMany.push(((now() - t) * 1e6) / N);
-    t = now();
-    for (let k = 0; k < repeat; k++) sink += build(contender.make, curves, built);
-    tBuild.push(((now() - t) * 1e6) / (CURVES * repeat));
-    t = now();
-    for (let k = 0; k < repeat; k++) sink += first(contender.make, curves, built);
-    tFirst.push(((now() - t) * 1e6) / (CURVES * repeat));
+    for (let i = 0; i < prepared.length; i++)
+      round(prepared[(i + r) % prepared.length] as Prepared);
   }
-  if (Number.isNaN(sink)) console.log('(sink NaN)');
+}
+if (Number.isNaN(sink)) console.log('(sink NaN)');
+for (const p of prepared) {
   rows.push({
-    name: contender.name,
-    hot: median(tHot),
-    many: median(tMany),
-    build: median(tBuild),
-    first: median(tFirst),
-    errHot,
-    errMany,
+    name: p.name,
+    hot: median(p.tHot),
+    many: median(p.tMany),
+    build: median(p.tBuild),
+    first: median(p.tFirst),
+    errHot: p.errHot,
+    errMany: p.errMany,
   });
 }
 
@@ -314,3 +366,35 @@ for (const [label, texts] of [
 }
 console.log('\n| (d) parseEasing + one call | ns |\n|---|---|');
 for (const row of parseRows) console.log(row);
+
+// ------------------------------------------------------------------ (e) the CSS keywords
+// The (a) loop over each cubic keyword, for bezier-easing 3.2.0 and casteljau's two modes:
+// ease-in and ease-out have a flat end (x2 = 1, x1 = 0), where t(x) behaves like √x.
+const KEYWORDS: [string, [number, number, number, number]][] = [
+  ['ease', [0.25, 0.1, 0.25, 1]],
+  ['ease-in', [0.42, 0, 1, 1]],
+  ['ease-out', [0, 0, 0.58, 1]],
+  ['ease-in-out', [0.42, 0, 0.58, 1]],
+];
+const keywordContenders = [0, 1, 3].map((i) => contenders[i] as (typeof contenders)[number]);
+const keywordRows: string[] = [];
+for (const [keyword, k] of KEYWORDS) {
+  const cells: string[] = [];
+  for (const contender of keywordContenders) {
+    const f = contender.make(...k);
+    const loop = hotLoop(`${contender.name} ${keyword}`);
+    for (let i = 0; i < 40; i++) loop(f, xs.subarray(0, 5000));
+    const times: number[] = [];
+    for (let r = 0; r < ROUNDS; r++) {
+      const t = now();
+      sink += loop(f, xs);
+      times.push(((now() - t) * 1e6) / N);
+    }
+    cells.push(f1(median(times)));
+  }
+  keywordRows.push(`| ${keyword} | ${cells.join(' | ')} |`);
+}
+console.log(
+  `\n| (e) keyword, ns per call | ${keywordContenders.map((c) => c.name).join(' | ')} |\n|---|---|---|---|`,
+);
+for (const row of keywordRows) console.log(row);
