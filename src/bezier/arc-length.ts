@@ -4,7 +4,7 @@
 import { rangeError } from '../internal/assert';
 import { GL4 } from '../internal/quadrature';
 import { unitTangentFlat } from './derivative';
-import { doubles, type Flat, toFlat } from './flat';
+import { type Flat, toFlat } from './flat';
 import { evalFlat, zeros } from './kernel';
 import { speedAt, speedBreaks } from './speed';
 import type { AccuracyOptions, BezierPath, Curve, Mutable, Point } from './types';
@@ -121,7 +121,8 @@ function loadSegment(f: Flat, i: number): void {
  *   b₅ = (6c₂c₄ + 3c₃² + 14c₂⁴ − c₅ − 21c₂²c₃)/σ₁⁵.
  * At a zero speed the b's are infinite; such nodes only bound intervals flagged for Newton.
  */
-function node(t: number, nd: number[], o: number): void {
+function node(nd: number[], o: number): void {
+  const t = nd[o];
   let p0: number;
   let p1: number;
   let p2: number;
@@ -160,7 +161,6 @@ function node(t: number, nd: number[], o: number): void {
   const w3 = (p3 - 2 * w1 * w2) * h;
   const w4 = (p4 - 2 * w1 * w3 - w2 * w2) * h;
   const w5 = (p5 - 2 * (w1 * w4 + w2 * w3)) * h;
-  nd[o] = t;
   nd[o + 1] = w0;
   nd[o + 2] = w1;
   nd[o + 3] = w2;
@@ -265,16 +265,10 @@ function hermiteLength(nd: number[], a: number, b: number): number {
  * (`inverseAt` evaluates the two parts as independent Horner chains). Its error is O(W¹²) and
  * peaks at u = ½.
  */
-function hermiteInverse(
-  nd: number[],
-  a: number,
-  b: number,
-  W: number,
-  out: number[],
-  p: number,
-): void {
-  const dt = nd[b] - nd[a];
-  const s1 = W / dt;
+function hermiteInverse(nd: number[], a: number, b: number, out: number[], p: number): void {
+  // W from the row's 1/W (a double argument would be boxed: this call is not inlined).
+  const W = 1 / out[p - COEF + 1];
+  const s1 = W / (nd[b] - nd[a]);
   const s2 = s1 * W;
   const s3 = s2 * W;
   const s4 = s3 * W;
@@ -450,7 +444,7 @@ function inverseAt(c: number[], k: number, u: number): number {
 const lens = /*#__PURE__*/ zeros(64);
 
 /** Scratch stack of build nodes for `refine` (the build is synchronous, so one suffices). */
-let nodes = /*#__PURE__*/ zeros(NODE * (MAX_DEPTH + 8));
+const nodes = /*#__PURE__*/ zeros(NODE * (MAX_DEPTH + 8));
 /** Scratch rows of the table being built (the build is synchronous, so one set suffices). */
 const rows = /*#__PURE__*/ zeros(ROW * 64);
 
@@ -463,29 +457,44 @@ interface Refiner {
   n: number;
   /** Next free node slot in `nodes`. */
   top: number;
+  /** Distance at the start of the next row. */
+  s: number;
+  /** Length of the next row. */
+  ds: number;
 }
 
 /**
- * Writes row r.n (not yet counted; its coefficients are written by the caller) and returns the
- * offset of its coefficients in `rows`.
+ * Interval lengths handed down `refine`'s recursion, by depth (double arguments and results of
+ * a call that is not inlined are boxed: a heap number each).
  */
-function row(r: Refiner, s0: number, ds: number, t0: number, dt: number, flag: number): number {
+const wst = /*#__PURE__*/ zeros(MAX_DEPTH + 2);
+
+/**
+ * Writes row r.n (not yet counted; its coefficients are written by the caller) for the interval
+ * between nodes a and b, of length r.ds, at distance r.s; advances r.s and returns the offset of
+ * the row's coefficients in `rows`. No double arguments: they would be boxed where this call is
+ * not inlined.
+ */
+function row(r: Refiner, a: number, b: number, flag: number): number {
   const o = ROW * r.n;
   // Double the scratch (a loop: spreading a long array overflows the call stack).
-  if (o === rows.length) for (let k = 0; k < o; k++) rows.push(0);
+  if (o + ROW > rows.length) for (let k = rows.length; k < 2 * o + ROW; k++) rows.push(0);
   const w = rows;
-  w[o] = s0;
+  const nd = nodes;
+  const ds = r.ds;
+  w[o] = r.s;
   w[o + 1] = 1 / ds;
-  w[o + 2] = t0;
-  w[o + 3] = dt;
+  w[o + 2] = nd[a];
+  w[o + 3] = nd[b] - nd[a];
   w[o + 4] = r.i;
   w[o + 5] = flag;
+  r.s += ds;
   return o + COEF;
 }
 
-/** Appends a Newton row (identity coefficients). */
-function newtonRow(r: Refiner, s0: number, ds: number, t0: number, dt: number, flag: number) {
-  const o = row(r, s0, ds, t0, dt, flag);
+/** Appends a Newton row (identity coefficients) for the interval between nodes a and b. */
+function newtonRow(r: Refiner, a: number, b: number, flag: number): void {
+  const o = row(r, a, b, flag);
   const c = rows;
   c[o] = 1;
   for (let k = 1; k < 11; k++) c[o + k] = 0;
@@ -493,25 +502,18 @@ function newtonRow(r: Refiner, s0: number, ds: number, t0: number, dt: number, f
 }
 
 /**
- * Refines the interval between nodes a and b (length W) and appends its accepted intervals;
- * returns the accepted length.
+ * Refines the interval between nodes a and b (its length in wst[depth]) and appends its
+ * accepted intervals; `pre` is the slot of its check node when the caller computed it, else −1.
  */
-function refine(
-  r: Refiner,
-  a: number,
-  b: number,
-  W: number,
-  s0: number,
-  depth: number,
-  pre: number,
-): number {
+function refine(r: Refiner, a: number, b: number, depth: number, pre: number): void {
   const nd = nodes;
   const ta = nd[a];
   const tb = nd[b];
   const dt = tb - ta;
+  let W = wst[depth];
   // A parent whose Taylor data did not reach this far can hand down a meaningless length.
   if (!(W > 0)) W = gl4(r.f, r.i, ta, tb);
-  if (!(W > 0)) return 0;
+  if (!(W > 0)) return;
   const zeroA = nd[a + 1] * dt <= ZERO_SPEED * W;
   const zeroB = nd[b + 1] * dt <= ZERO_SPEED * W;
   // The check node's slot: the one the caller filled (pre), or the next free one.
@@ -527,13 +529,17 @@ function refine(
     B = gl4(r.f, r.i, tc, tb);
     if (Math.abs(A + B - W) <= r.relTol * W || depth >= MAX_DEPTH) {
       r.top = mark;
-      newtonRow(r, s0, A + B, ta, dt, zeroA && !zeroB ? 1 : zeroB && !zeroA ? 2 : 3);
-      return A + B;
+      r.ds = A + B;
+      newtonRow(r, a, b, zeroA && !zeroB ? 1 : zeroB && !zeroA ? 2 : 3);
+      return;
     }
-    node(tc, nd, c);
+    nd[c] = tc;
+    node(nd, c);
   } else {
-    if (pre < 0) node(checkT(nd, a, b, W), nd, c);
-    const tc = nd[c];
+    if (pre < 0) {
+      nd[c] = checkT(nd, a, b, W);
+      node(nd, c);
+    }
     A = hermiteLength(nd, a, c);
     B = hermiteLength(nd, c, b);
     // The halves' sum is about 4096× more accurate than W: |A + B − W| measures W's error
@@ -548,30 +554,34 @@ function refine(
     if (lengthOk) {
       if (invErr <= invTol2) {
         r.top = mark;
-        hermiteInverse(nd, a, b, W, rows, row(r, s0, A + B, ta, dt, 0));
+        r.ds = A + B;
+        hermiteInverse(nd, a, b, rows, row(r, a, b, 0));
         r.n++;
-        return A + B;
+        return;
       }
       if (invErr <= LOOSE * invTol2) {
         r.top = mark;
-        hermiteInverse(nd, a, c, A, rows, row(r, s0, A, ta, tc - ta, 0));
+        r.ds = A;
+        hermiteInverse(nd, a, c, rows, row(r, a, c, 0));
         r.n++;
-        hermiteInverse(nd, c, b, B, rows, row(r, s0 + A, B, tc, tb - tc, 0));
+        r.ds = B;
+        hermiteInverse(nd, c, b, rows, row(r, c, b, 0));
         r.n++;
-        return A + B;
+        return;
       }
     }
     if (depth >= MAX_DEPTH) {
       r.top = mark;
-      const L = gl4(r.f, r.i, ta, tb);
-      newtonRow(r, s0, L, ta, dt, 3);
-      return L;
+      r.ds = gl4(r.f, r.i, ta, tb);
+      newtonRow(r, a, b, 3);
+      return;
     }
   }
-  const left = refine(r, a, c, A, s0, depth + 1, -1);
-  const right = refine(r, c, b, B, s0 + left, depth + 1, -1);
+  wst[depth + 1] = A;
+  refine(r, a, c, depth + 1, -1);
+  wst[depth + 1] = B;
+  refine(r, c, b, depth + 1, -1);
   r.top = mark;
-  return left + right;
 }
 
 /**
@@ -622,7 +632,7 @@ function gl4Halves(f: Flat, i: number, a: number, b: number): number {
  * Method: a segment whose speed may vanish is cut where its speed is stationary (cusps and
  * collapsed handles land on interval boundaries, as do segment joins; see `pieces`); a 2D cubic
  * whose speed keeps clear of zero starts from a grid of intervals sized from the zeros of |B′|²
- * (`reachGrid`); each piece is then halved adaptively. At every
+ * (`gridSegment`); each piece is then halved adaptively. At every
  * interval end (a node) the speed's Taylor coefficients to fifth order come from the hodograph
  * (a square-root series), and from them those of the inverse t(s) (series reversion). Between
  * two nodes the length is the two-point Hermite rule on the speed data (exact for degree 11)
@@ -657,62 +667,93 @@ export function arcLength<P extends Point>(
 ): ArcLength<P> {
   const accuracy = readAccuracy('arcLength', options, DEFAULT_ARC_ACCURACY);
   const f = toFlat('arcLength', 'input', input);
-  const segS = doubles(f.count + 1);
-  const segFirst = doubles(f.count + 1);
-  const r: Refiner = { f, i: 0, relTol: 0.5 * accuracy, invTol: 0, n: 0, top: 2 * NODE };
-  let total = 0;
-  for (let i = 0; i < f.count; i++) {
-    segS[i] = total;
-    segFirst[i] = r.n;
+  const count = f.count;
+  if (segs.length < 2 * count + 2) segs = zeros(2 * count + 2);
+  const r = refiner;
+  r.f = f;
+  r.relTol = 0.5 * accuracy;
+  r.n = 0;
+  r.s = 0;
+  for (let i = 0; i < count; i++) {
+    segs[2 * i] = r.s;
+    segs[2 * i + 1] = r.n;
     loadSegment(f, i);
     loadRoots(f.dim);
-    let nb = pieces(f, i);
+    r.i = i;
+    if (rootsClear()) {
+      gridSegment(r, accuracy);
+      continue;
+    }
+    const nb = pieces(f, i);
     // A rough segment length for the inverse tolerance: Gauss–Legendre over the pieces (the
     // Hermite rule over a whole piece can be far off where the Taylor data do not reach across
-    // it), or the Hermite rule over a grid, whose intervals it does reach across.
+    // it).
     let rough = 0;
-    const grid = nb === 2 && rootsClear();
-    if (grid) nb = reachGrid();
-    else for (let k = 0; k + 1 < nb; k++) rough += gl4(f, i, brk[k], brk[k + 1]);
-    if (nodes.length < NODE * (2 * nb + MAX_DEPTH + 2)) {
-      nodes = zeros(NODE * (2 * nb + MAX_DEPTH + 2));
+    for (let k = 0; k + 1 < nb; k++) rough += gl4(f, i, brk[k], brk[k + 1]);
+    const nd = nodeSpace(NODE * (nb + MAX_DEPTH + 2));
+    for (let k = 0; k < nb; k++) {
+      nd[NODE * k] = brk[k];
+      node(nd, NODE * k);
     }
-    const nd = nodes;
-    for (let k = 0; k < nb; k++) node(brk[k], nd, NODE * k);
-    for (let k = 0; k + 1 < nb; k++) {
-      const W = pieceLength(f, i, NODE * k);
-      if (k === lens.length) lens.push(W);
-      else lens[k] = W;
-      if (grid) rough += W;
-    }
-    r.i = i;
+    for (let k = 0; k + 1 < nb; k++) setLen(k, pieceLength(f, i, NODE * k, NODE * k + NODE));
     r.invTol = 0.5 * accuracy * rough;
-    if (grid) {
-      // Every check node first, in slots nb…2nb − 2: independent work the processor overlaps.
-      for (let k = 0; k + 1 < nb; k++) {
-        node(checkT(nd, NODE * k, NODE * (k + 1), lens[k]), nd, NODE * (nb + k));
-      }
-      r.top = NODE * (2 * nb - 1);
-      for (let k = 0; k + 1 < nb; k++) {
-        total += refine(r, NODE * k, NODE * (k + 1), lens[k], total, 0, NODE * (nb + k));
-      }
-    } else {
-      r.top = NODE * nb;
-      for (let k = 0; k + 1 < nb; k++) {
-        total += refine(r, NODE * k, NODE * (k + 1), lens[k], total, 0, -1);
-      }
+    r.top = NODE * nb;
+    for (let k = 0; k + 1 < nb; k++) {
+      wst[0] = lens[k];
+      refine(r, NODE * k, NODE * (k + 1), 0, -1);
     }
   }
-  segS[f.count] = total;
-  segFirst[f.count] = r.n;
-  const n = r.n;
-  return new ArcTable<P>(f, rows.slice(0, ROW * n), n, total, segS, segFirst, accuracy);
+  const L = r.s;
+  segs[2 * count] = L;
+  segs[2 * count + 1] = r.n;
+  return new ArcTable<P>(f, pack(r.n, count, L), r.n, L, accuracy);
 }
 
-/** Length between the nodes at a and a + NODE: the Hermite rule, or GL4 next to a zero speed. */
-function pieceLength(f: Flat, i: number, a: number): number {
+/** Segment start distances and first rows of the table being built, interleaved. */
+let segs = /*#__PURE__*/ zeros(16);
+
+/** The one refiner state (the build is synchronous). */
+const refiner: Refiner = {
+  f: /*#__PURE__*/ toFlat('arcLength', 'input', [{ x: 0, y: 0 }]),
+  i: 0,
+  // Doubles from the start (0.5), so that these fields never change representation.
+  relTol: 0.5,
+  invTol: 0.5,
+  n: 0,
+  top: 0,
+  s: 0.5,
+  ds: 0.5,
+};
+
+/**
+ * The table as one fresh array: the n rows, then the buckets (G = max(n, 1) entries; bucket k
+ * holds the interval containing s = k·L/G, so a lookup is one multiply and a short walk), the
+ * count + 1 segment start distances and the count + 1 first rows of each segment.
+ */
+function pack(n: number, count: number, L: number): number[] {
+  const G = Math.max(n, 1);
+  const b0 = ROW * n;
+  const s0 = b0 + G;
+  const size = s0 + 2 * (count + 1);
+  if (rows.length < size) for (let k = rows.length; k < size; k++) rows.push(0);
+  const w = rows;
+  const step = L / G;
+  // A rounding either way at a bucket's edge moves s by an ulp, and u clamps to the interval.
+  for (let k = 0, i = 0; k < G; k++) {
+    const s = k * step;
+    while (i + 1 < n && w[ROW * i + ROW] <= s) i++;
+    w[b0 + k] = i;
+  }
+  for (let k = 0; k <= count; k++) {
+    w[s0 + k] = segs[2 * k];
+    w[s0 + count + 1 + k] = segs[2 * k + 1];
+  }
+  return w.slice(0, size);
+}
+
+/** Length between the nodes at a and b: the Hermite rule, or GL4 next to a zero speed. */
+function pieceLength(f: Flat, i: number, a: number, b: number): number {
   const nd = nodes;
-  const b = a + NODE;
   const W = hermiteLength(nd, a, b);
   const dt = nd[b] - nd[a];
   if (W > 0 && nd[a + 1] * dt > ZERO_SPEED * W && nd[b + 1] * dt > ZERO_SPEED * W) return W;
@@ -720,7 +761,7 @@ function pieceLength(f: Flat, i: number, a: number): number {
 }
 
 /**
- * Reach of the intervals `reachGrid` lays out, wider than REACH: halving rarely lands an interval
+ * Reach of the intervals `gridSegment` lays out, wider than REACH: halving rarely lands an interval
  * at the limit of the reach test, but a grid would put every interval there, where the middle
  * check is least reliable (at 0.95 of the limit of a 1.5 reach, an interval's error peaked off
  * the middle at 1.25e-8·L).
@@ -731,51 +772,79 @@ const GRID_R2 = GRID_REACH * GRID_REACH - 1;
 const GRID_R2INV = 1 / GRID_R2;
 
 /**
- * The widest d ≤ 1 for which every known zero of P keeps more than R·d from [t, t + d]
- * (R = GRID_REACH): for a
- * zero x + iy with u = x − t, |y| = b, that is √(u² + b²)/R when u ≤ 0, b/R when b > R·u
- * (the zero is then over the interval), else the root of (u − d)² + b² = R²d²,
+ * The widest d ≤ 1 for which a zero x + iy of P keeps more than R·d from [t, t + d]
+ * (R = GRID_REACH), with u = x − t, b = |y|: √(u² + b²)/R when u ≤ 0, b/R when b > R·u (the
+ * zero is then over the interval), else the root of (u − d)² + b² = R²d²,
  * d = (√(R²u² + (R² − 1)b²) − u)/(R² − 1).
  */
-function reachWidth(t: number): number {
-  let d = 1;
-  for (let j = 0; j < rootCount; j++) {
-    const u = rootRe[j] - t;
-    const b = Math.abs(rootIm[j]);
-    const dj =
-      u <= 0
-        ? Math.sqrt(u * u + b * b) * GRID_INV
-        : b > GRID_REACH * u
-          ? b * GRID_INV
-          : (Math.sqrt(GRID_REACH * GRID_REACH * u * u + GRID_R2 * b * b) - u) * GRID_R2INV;
-    if (dj < d) d = dj;
-  }
-  return d;
+function reachWidth(u: number, b: number): number {
+  return u <= 0
+    ? Math.sqrt(u * u + b * b) * GRID_INV
+    : b > GRID_REACH * u
+      ? b * GRID_INV
+      : (Math.sqrt(GRID_REACH * GRID_REACH * u * u + GRID_R2 * b * b) - u) * GRID_R2INV;
 }
 
 /**
- * Replaces the single piece [0, 1] in `brk` by a grid of intervals each within GRID_REACH of
- * the known zeros (the last two share what is left), and returns its size: the adaptive halving
- * then starts at intervals that can pass, instead of halving down to them from [0, 1] one
- * check (one node) at a time. Called only when every zero keeps CLEAR from [0, 1], so each step
- * is at least about CLEAR/GRID_REACH.
+ * Builds the current segment (r.i) from a grid of intervals each within GRID_REACH of the known
+ * zeros of P (the last two share what is left) and returns its length: the adaptive halving then
+ * starts at intervals that can pass, instead of halving down to them from [0, 1] one check (one
+ * node) at a time. Called only when every zero keeps CLEAR from [0, 1], so each step is at least
+ * about CLEAR/GRID_REACH. Grid node k sits in slot 2k and the check node of interval k in slot
+ * 2k + 1, all computed in one loop before any test: independent work the processor overlaps
+ * with the grid's own chain of steps.
  */
-function reachGrid(): number {
-  const g = brk;
-  let n = 1;
+function gridSegment(r: Refiner, accuracy: number): void {
+  const f = r.f;
+  const i = r.i;
+  let nd = nodeSpace(NODE * (3 + MAX_DEPTH + 2));
+  nd[0] = 0;
+  node(nd, 0);
   let t = 0;
+  let k = 0;
+  let rough = 0;
   for (;;) {
-    const d = reachWidth(t);
+    // The widest step d ≤ 1 that keeps every zero more than GRID_REACH·d away (`reachWidth`).
+    let d = 1;
+    for (let j = 0; j < rootCount; j++) {
+      const dj = reachWidth(rootRe[j] - t, Math.abs(rootIm[j]));
+      if (dj < d) d = dj;
+    }
     const rest = 1 - t;
-    if (rest <= d) break;
-    t += Math.min(d, 0.5 * rest);
-    if (n === g.length) g.push(t);
-    else g[n] = t;
-    n++;
+    const next = rest <= d ? 1 : t + Math.min(d, 0.5 * rest);
+    const a = 2 * NODE * k;
+    nd = nodeSpace(a + NODE * (3 + MAX_DEPTH + 2));
+    nd[a + 2 * NODE] = next;
+    node(nd, a + 2 * NODE);
+    const W = pieceLength(f, i, a, a + 2 * NODE);
+    setLen(k, W);
+    rough += W;
+    nd[a + NODE] = checkT(nd, a, a + 2 * NODE, W);
+    node(nd, a + NODE);
+    k++;
+    if (next === 1) break;
+    t = next;
   }
-  if (n === g.length) g.push(1);
-  else g[n] = 1;
-  return n + 1;
+  r.invTol = 0.5 * accuracy * rough;
+  r.top = NODE * (2 * k + 1);
+  for (let j = 0; j < k; j++) {
+    const a = 2 * NODE * j;
+    wst[0] = lens[j];
+    refine(r, a, a + 2 * NODE, 0, a + NODE);
+  }
+}
+
+/** The node scratch with room for n numbers (grown in place, keeping its contents). */
+function nodeSpace(n: number): number[] {
+  const nd = nodes;
+  for (let k = nd.length; k < n; k++) nd.push(0);
+  return nd;
+}
+
+/** lens[k] = W (grown in place). */
+function setLen(k: number, W: number): void {
+  if (k === lens.length) lens.push(W);
+  else lens[k] = W;
 }
 
 /** Piece boundaries of the current segment (see `pieces`). */
@@ -788,11 +857,6 @@ let brk: number[] = [0, 1];
  */
 function pieces(f: Flat, i: number): number {
   const m = Math.max(f.deg[i] - 1, 0);
-  if (rootsClear()) {
-    brk[0] = 0;
-    brk[1] = 1;
-    return 2;
-  }
   if (sub.length < 6 * (m + 1) * (CLEAR_DEPTH + 1)) sub = zeros(6 * (m + 1) * (CLEAR_DEPTH + 1));
   if (clearOfZero(f.hod, f.hoff[i], m, 0)) {
     brk[0] = 0;
@@ -874,26 +938,19 @@ class ArcTable<P extends Point> implements ArcLength<P> {
   readonly dimension: 2 | 3;
   readonly intervals: number;
   readonly #f: Flat;
-  /** The packed rows (see ROW). */
+  /** The packed table (see `pack`): rows, buckets, segment starts, first rows. */
   readonly #tab: number[];
-  readonly #segS: number[];
-  readonly #segFirst: number[];
-  readonly #bucket: number[];
+  /** Offsets of the buckets, the segment start distances and the segments' first rows. */
+  readonly #bk: number;
+  readonly #ss: number;
+  readonly #sf: number;
   readonly #scaleG: number;
   readonly #newtonTol: number;
   /** Result of the last `locate`: segment and local t. */
   #locSeg = 0;
   #locT = 0;
 
-  constructor(
-    f: Flat,
-    tab: number[],
-    N: number,
-    L: number,
-    segS: number[],
-    segFirst: number[],
-    accuracy: number,
-  ) {
+  constructor(f: Flat, tab: number[], N: number, L: number, accuracy: number) {
     this.length = L;
     this.segments = f.count;
     this.closed = f.closed;
@@ -901,19 +958,10 @@ class ArcTable<P extends Point> implements ArcLength<P> {
     this.intervals = N;
     this.#f = f;
     this.#tab = tab;
-    this.#segS = segS;
-    this.#segFirst = segFirst;
-    // Bucket k holds the interval containing s = k·L/G: a lookup is one multiply and a short walk
-    // (a rounding either way at a bucket's edge moves s by an ulp, and u clamps to the interval).
     const G = Math.max(N, 1);
-    const bucket = doubles(G);
-    const step = L / G;
-    for (let k = 0, i = 0; k < G; k++) {
-      const s = k * step;
-      while (i + 1 < N && tab[ROW * i + ROW] <= s) i++;
-      bucket[k] = i;
-    }
-    this.#bucket = bucket;
+    this.#bk = ROW * N;
+    this.#ss = ROW * N + G;
+    this.#sf = this.#ss + f.count + 1;
     this.#scaleG = L > 0 ? G / L : 0;
     this.#newtonTol = 0.25 * accuracy * L;
   }
@@ -941,10 +989,9 @@ class ArcTable<P extends Point> implements ArcLength<P> {
       return;
     }
     const tab = this.#tab;
-    const G = this.#bucket.length;
     let k = Math.floor(s * this.#scaleG);
-    if (k >= G) k = G - 1;
-    let i = this.#bucket[k];
+    if (k >= N) k = N - 1;
+    let i = tab[this.#bk + k];
     while (i + 1 < N && tab[ROW * i + ROW] <= s) i++;
     const o = ROW * i;
     this.#locSeg = tab[o + 4];
@@ -1003,11 +1050,11 @@ class ArcTable<P extends Point> implements ArcLength<P> {
     if (t < 0 || t > count) rangeError('arcLength(…).sAt', 't', `a number in [0, ${count}]`, t);
     const si = t >= count ? count - 1 : Math.floor(t);
     const lt = t - si;
-    if (lt >= 1) return this.#segS[si + 1];
     const tab = this.#tab;
-    let lo = this.#segFirst[si];
-    let hi = this.#segFirst[si + 1] - 1;
-    if (hi < lo) return this.#segS[si];
+    if (lt >= 1) return tab[this.#ss + si + 1];
+    let lo = tab[this.#sf + si];
+    let hi = tab[this.#sf + si + 1] - 1;
+    if (hi < lo) return tab[this.#ss + si];
     while (lo < hi) {
       const mid = (lo + hi + 1) >> 1;
       if (tab[ROW * mid + 2] <= lt) lo = mid;
@@ -1048,7 +1095,8 @@ class ArcTable<P extends Point> implements ArcLength<P> {
     const n = f.deg[si];
     evalFlat(f.hod, f.hoff[si], Math.max(n - 1, 0), this.#locT, p3);
     const v = Math.sqrt(p3[0] * p3[0] + p3[1] * p3[1] + p3[2] * p3[2]);
-    if (v > 0 && v * 1e12 > this.#segS[si + 1] - this.#segS[si]) {
+    const ss = this.#ss + si;
+    if (v > 0 && v * 1e12 > this.#tab[ss + 1] - this.#tab[ss]) {
       return this.#output(out, p3[0] / v, p3[1] / v, p3[2] / v);
     }
     unitTangentFlat(f.ctrl.slice(f.off[si], f.off[si] + 3 * (n + 1)), n, this.#locT, p3);

@@ -50,6 +50,23 @@ export function doubles(n: number): number[] {
   return n <= ZERO.length ? ZERO.slice(0, n) : zeros(n);
 }
 
+/** The offsets of a single segment, shared by every single-curve Flat (read-only; doubles, like
+ * every other Flat array, so that the kernels reading them see one element kind). */
+const AT0 = /*#__PURE__*/ doubles(1);
+/** [n] for the degrees of single curves, shared likewise (read-only). */
+const DEGREES: number[][] = [];
+
+/** The shared read-only [n]. */
+function degree(n: number): number[] {
+  let d = DEGREES[n];
+  if (d === undefined) {
+    d = doubles(1);
+    d[0] = n;
+    if (n < 16) DEGREES[n] = d;
+  }
+  return d;
+}
+
 /** Validates a curve or a path and builds its flat form. */
 export function toFlat(fn: string, param: string, input: unknown): Flat {
   let curves: readonly Curve<Point>[];
@@ -83,10 +100,11 @@ export function toFlat(fn: string, param: string, input: unknown): Flat {
     h2points += Math.max(n - 2, 1);
   }
   const count = curves.length;
-  const deg = doubles(count);
-  const off = doubles(count);
-  const hoff = doubles(count);
-  const h2off = doubles(count);
+  const deg = count === 1 ? degree(curves[0].length - 1) : doubles(count);
+  // A single segment starts every array at 0: share one read-only [0] (no Flat is ever written).
+  const off = count === 1 ? AT0 : doubles(count);
+  const hoff = count === 1 ? AT0 : doubles(count);
+  const h2off = count === 1 ? AT0 : doubles(count);
   const ctrl = doubles(3 * points);
   const hod = doubles(3 * hpoints);
   const hod2 = doubles(3 * h2points);
@@ -96,10 +114,12 @@ export function toFlat(fn: string, param: string, input: unknown): Flat {
   for (let i = 0; i < count; i++) {
     const c = curves[i];
     const n = c.length - 1;
-    deg[i] = n;
-    off[i] = o;
-    hoff[i] = ho;
-    h2off[i] = h2o;
+    if (count > 1) {
+      deg[i] = n;
+      off[i] = o;
+      hoff[i] = ho;
+      h2off[i] = h2o;
+    }
     for (let j = 0; j <= n; j++) {
       const p = c[j];
       ctrl[o + 3 * j] = p.x;
