@@ -55,6 +55,7 @@ import type {
   NormalizedTiming,
 } from '../timing/types';
 import type { Clock } from './clock';
+import { easingSite } from './easing-site';
 import type { Effect } from './effect';
 import { lerp } from './interpolate';
 import {
@@ -195,6 +196,8 @@ enum Flag {
    * pending play right there (the full path's `_resolvePending`) and goes on in the fast path.
    */
   PENDING = 1 << 10,
+  /** The row's easing call site (`easingSite`) is `flags >> SITE`, the highest bits. */
+  SITE = 11,
 }
 
 /** The row's direction code: normal 0, reverse 1, alternate 2, alternate-reverse 3. */
@@ -260,7 +263,14 @@ function keepClasses(): void {
   if (keeping) return;
   keeping = true; // the private scheduler's own constructor returns at once
   const home = new Scheduler();
-  const effect = new KeyframeEffect({ x: 0 }, { x: [0, 1] }, home.normalize(1));
+  // A property no user object has: V8 shares a literal's hidden class with every literal of
+  // the same keys, and `{ x: [0, 1] }` would make `x` a field of any value in every `{ x }`
+  // object (each double written there a fresh 16-byte HeapNumber).
+  const effect = new KeyframeEffect(
+    { 'casteljau:kept': 0 },
+    { 'casteljau:kept': [0, 1] },
+    home.normalize(1),
+  );
   const tween = new Tween(home, effect, 1);
   generalize(tween, TWEEN_NUMBERS);
   generalize(effect, KEYFRAME_NUMBERS);
@@ -802,6 +812,9 @@ export class Scheduler {
   private _lastIterationStart: unknown = undefined;
   private _lastDirection: unknown = undefined;
   private _lastFill: unknown = undefined;
+  // The easing of the last row filled and its call site (`easingSite`).
+  private _siteEasing: BeforeFlagEasing | undefined = undefined;
+  private _site = 0;
 
   constructor(options: SchedulerOptions = {}) {
     if (typeof options !== 'object' || options === null) {
@@ -1195,6 +1208,12 @@ export class Scheduler {
     for (let i = 0; i < this._count; i++) {
       const o = i * Row.STRIDE;
       const flags = data[o + Row.FLAGS] as number;
+      // The easing's input, and whether this is the plain path (else the general one, whose
+      // iteration and direction are kept for after the easing call).
+      let x = 0;
+      let plain = false;
+      let iteration = 0;
+      let reversed = false;
       if ((flags & Flag.PLAIN) !== 0) {
         // The general body below in iteration 0 of a plain row. lo = delay, and local > delay
         // iff local − delay > 0 (an exact sign), local = delay iff it is 0. overall < 1 implies
@@ -1207,17 +1226,15 @@ export class Scheduler {
           (activeTime > 0 || (activeTime === 0 && rate > 0)) &&
           local < (data[o + Row.HI] as number)
         ) {
-          const overall = activeTime / (data[o + Row.DURATION] as number) + 0;
-          if (overall < 1) {
-            const progress = (easings[i] as BeforeFlagEasing)(overall, false);
-            (targets[i] as Record<string, unknown>)[keys[i] as string] =
-              (data[o + Row.A] as number) * (1 - progress) + (data[o + Row.B] as number) * progress;
-            if (((flags >> 3) & Ev.UPDATE) !== 0) this._enqueue(active[i] as Tween, Ev.UPDATE);
-            continue;
-          }
+          x = activeTime / (data[o + Row.DURATION] as number) + 0;
+          plain = x < 1;
         }
       }
-      if (flags !== 0) {
+      if (!plain) {
+        if (flags === 0) {
+          if (this._sampleSlow(active[i] as Tween, time)) i--;
+          continue;
+        }
         if ((flags & Flag.PENDING) !== 0) {
           this._resolveInline(active[i] as Tween, o);
           i--;
@@ -1229,43 +1246,89 @@ export class Scheduler {
         const lo = data[o + Row.LO] as number;
         // At local = lo the phase is active playing forwards, before playing backwards.
         if (
-          (local > lo || (local === lo && (data[o + Row.RATE] as number) > 0)) &&
-          local < (data[o + Row.HI] as number) &&
-          activeTime < (data[o + Row.ACTIVE_DURATION] as number)
+          !(
+            (local > lo || (local === lo && (data[o + Row.RATE] as number) > 0)) &&
+            local < (data[o + Row.HI] as number) &&
+            activeTime < (data[o + Row.ACTIVE_DURATION] as number)
+          )
         ) {
-          const overall =
-            activeTime / (data[o + Row.DURATION] as number) +
-            (data[o + Row.ITERATION_START] as number);
-          // overall ≥ 0 and finite here, where overall − floor(overall) is exact and equals the
-          // spec's overall % 1 (a C call in V8) bit for bit.
-          const iteration = Math.floor(overall);
-          const simple = overall - iteration;
-          const d = (flags >> 1) & 3;
-          const reversed = d === 1 || (d > 1 && (iteration % 2 !== 0) === (d === 2));
-          const progress = (easings[i] as BeforeFlagEasing)(reversed ? 1 - simple : simple, false);
-          const target = targets[i] as Record<string, unknown> | null;
-          let events: number = Ev.UPDATE;
-          if (iteration !== data[o + Row.ITERATION]) {
-            data[o + Row.ITERATION] = iteration;
-            if ((flags & Flag.PLAIN_ROW) !== 0) {
-              data[o + Row.FLAGS] = iteration === 0 ? flags | Flag.PLAIN : flags & ~Flag.PLAIN;
-            }
-            events = this._newIteration(active[i] as Tween, iteration);
-          }
-          if (target !== null && events !== Ev.FIRST) {
-            target[keys[i] as string] =
-              (data[o + Row.A] as number) * (1 - progress) + (data[o + Row.B] as number) * progress;
-          } else if (!this._applyFast(i, progress, iteration, reversed)) {
-            i--;
-            continue;
-          }
-          events &= flags >> 3;
-          if (events !== 0) this._enqueue(active[i] as Tween, events);
+          if (this._sampleSlow(active[i] as Tween, time)) i--;
           continue;
         }
+        const overall =
+          activeTime / (data[o + Row.DURATION] as number) +
+          (data[o + Row.ITERATION_START] as number);
+        // overall ≥ 0 and finite here, where overall − floor(overall) is exact and equals the
+        // spec's overall % 1 (a C call in V8) bit for bit.
+        iteration = Math.floor(overall);
+        const simple = overall - iteration;
+        const d = (flags >> 1) & 3;
+        reversed = d === 1 || (d > 1 && (iteration % 2 !== 0) === (d === 2));
+        x = reversed ? 1 - simple : simple;
       }
-      if (this._sampleSlow(active[i] as Tween, time)) i--;
+      // The one easing call of the loop, from the easing's own call site (`./easing-site`):
+      // each `_easeN` is a distinct call site whose feedback sees one easing family only, so
+      // V8 inlines each family's easing here once and nothing is boxed. They must stay
+      // distinct methods (a minifier may merge identical branches, never two methods).
+      const site = flags >> Flag.SITE;
+      const easing = easings[i] as BeforeFlagEasing;
+      const progress =
+        site === 0
+          ? this._ease0(easing, x)
+          : site === 1
+            ? this._ease1(easing, x)
+            : site === 2
+              ? this._ease2(easing, x)
+              : site === 3
+                ? this._ease3(easing, x)
+                : site === 4
+                  ? this._ease4(easing, x)
+                  : this._ease5(easing, x);
+      if (plain) {
+        (targets[i] as Record<string, unknown>)[keys[i] as string] =
+          (data[o + Row.A] as number) * (1 - progress) + (data[o + Row.B] as number) * progress;
+        if (((flags >> 3) & Ev.UPDATE) !== 0) this._enqueue(active[i] as Tween, Ev.UPDATE);
+        continue;
+      }
+      const target = targets[i] as Record<string, unknown> | null;
+      let events: number = Ev.UPDATE;
+      if (iteration !== data[o + Row.ITERATION]) {
+        data[o + Row.ITERATION] = iteration;
+        if ((flags & Flag.PLAIN_ROW) !== 0) {
+          data[o + Row.FLAGS] = iteration === 0 ? flags | Flag.PLAIN : flags & ~Flag.PLAIN;
+        }
+        events = this._newIteration(active[i] as Tween, iteration);
+      }
+      if (target !== null && events !== Ev.FIRST) {
+        target[keys[i] as string] =
+          (data[o + Row.A] as number) * (1 - progress) + (data[o + Row.B] as number) * progress;
+      } else if (!this._applyFast(i, progress, iteration, reversed)) {
+        i--;
+        continue;
+      }
+      events &= flags >> 3;
+      if (events !== 0) this._enqueue(active[i] as Tween, events);
     }
+  }
+
+  // The easing call sites of `_sampleActive`, one per easing family (`./easing-site`).
+  private _ease0(easing: BeforeFlagEasing, x: number): number {
+    return easing(x, false);
+  }
+  private _ease1(easing: BeforeFlagEasing, x: number): number {
+    return easing(x, false);
+  }
+  private _ease2(easing: BeforeFlagEasing, x: number): number {
+    return easing(x, false);
+  }
+  private _ease3(easing: BeforeFlagEasing, x: number): number {
+    return easing(x, false);
+  }
+  private _ease4(easing: BeforeFlagEasing, x: number): number {
+    return easing(x, false);
+  }
+  private _ease5(easing: BeforeFlagEasing, x: number): number {
+    return easing(x, false);
   }
 
   /**
@@ -1372,12 +1435,18 @@ export class Scheduler {
       t.iterationStart === 0 &&
       t.iterations >= 1 &&
       beforeActive(t) === t.delay;
+    const easing = t.easing;
+    if (easing !== this._siteEasing) {
+      this._siteEasing = easing;
+      this._site = easingSite(easing);
+    }
     data[o + Row.FLAGS] =
       1 |
       (directionCode(t.direction) << 1) |
       ((tween._x?.listens ?? 0) << 3) |
-      (plain ? Flag.PLAIN_ROW | (tween._iteration === 0 ? Flag.PLAIN : 0) : 0);
-    this._easings[i] = t.easing;
+      (plain ? Flag.PLAIN_ROW | (tween._iteration === 0 ? Flag.PLAIN : 0) : 0) |
+      (this._site << Flag.SITE);
+    this._easings[i] = easing;
     this._targets[i] = target;
     this._keys[i] = key;
   }
