@@ -19,6 +19,7 @@
  * frame (best of 5 rounds); every object checked against 100·easing(progress).
  */
 import { spawnSync } from 'node:child_process';
+import { availableParallelism } from 'node:os';
 import {
   cubicBezier,
   ease,
@@ -32,17 +33,25 @@ import {
 import { Scheduler } from '../src/tween/index';
 
 if (!process.execArgv.some((a) => a.startsWith('--max-semi-space-size'))) {
-  const run = spawnSync(
-    process.execPath,
-    [
-      ...process.execArgv.filter((a) => a !== '--expose-gc'),
-      '--expose-gc',
-      '--min-semi-space-size=64',
-      '--max-semi-space-size=256',
-      ...process.argv.slice(1),
-    ],
-    { stdio: 'inherit' },
-  );
+  const args = [
+    ...process.execArgv.filter((a) => a !== '--expose-gc'),
+    '--expose-gc',
+    '--min-semi-space-size=64',
+    '--max-semi-space-size=256',
+    ...process.argv.slice(1),
+  ];
+  // One CPU for the whole run (BENCH_CPU, default the last), so that every contender runs on
+  // the same core: on the 2-vCPU VM of bench/tween.md, vCPU 0 runs every loop here 1.4–1.9×
+  // slower than vCPU 1, and an unpinned process lands on either and may move mid-run.
+  const cpu = process.env.BENCH_CPU ?? String(availableParallelism() - 1);
+  const pinned =
+    process.platform === 'linux' && spawnSync('taskset', ['-c', cpu, 'true']).status === 0;
+  const run = pinned
+    ? spawnSync('taskset', ['-c', cpu, process.execPath, ...args], {
+        stdio: 'inherit',
+        env: { ...process.env, BENCH_PINNED: cpu },
+      })
+    : spawnSync(process.execPath, args, { stdio: 'inherit' });
   process.exit(run.status ?? 1);
 }
 
@@ -172,7 +181,9 @@ const own = names.map((name) => {
 const shared = names.map(runCase);
 
 const cell = (f: Figures) => `${f.bytes} B, ${f.ns.toFixed(1)} ns`;
-console.log(`node ${process.version}, ${new Date(performance.timeOrigin).toISOString()}`);
+console.log(
+  `node ${process.version}, ${new Date(performance.timeOrigin).toISOString()}, ${process.env.BENCH_PINNED === undefined ? 'not pinned' : `pinned to CPU ${process.env.BENCH_PINNED}`}`,
+);
 console.log(
   'Bytes allocated per tween per frame and ns per tween per frame, N = 10^3 / 10^4 / 10^5',
 );

@@ -13,18 +13,27 @@
  *   npx tsx bench/tween.bench.ts          (re-runs itself with --expose-gc --max-semi-space-size=256)
  */
 import { spawnSync } from 'node:child_process';
+import { availableParallelism } from 'node:os';
 
 if (!process.execArgv.some((a) => a.startsWith('--max-semi-space-size'))) {
-  const run = spawnSync(
-    process.execPath,
-    [
-      ...process.execArgv.filter((a) => a !== '--expose-gc'),
-      '--expose-gc',
-      '--max-semi-space-size=256',
-      ...process.argv.slice(1),
-    ],
-    { stdio: 'inherit' },
-  );
+  const args = [
+    ...process.execArgv.filter((a) => a !== '--expose-gc'),
+    '--expose-gc',
+    '--max-semi-space-size=256',
+    ...process.argv.slice(1),
+  ];
+  // One CPU for the whole run (BENCH_CPU, default the last), so that every contender runs on
+  // the same core: on the 2-vCPU VM of bench/tween.md, vCPU 0 runs every loop here 1.4–1.9×
+  // slower than vCPU 1, and an unpinned process lands on either and may move mid-run.
+  const cpu = process.env.BENCH_CPU ?? String(availableParallelism() - 1);
+  const pinned =
+    process.platform === 'linux' && spawnSync('taskset', ['-c', cpu, 'true']).status === 0;
+  const run = pinned
+    ? spawnSync('taskset', ['-c', cpu, process.execPath, ...args], {
+        stdio: 'inherit',
+        env: { ...process.env, BENCH_PINNED: cpu },
+      })
+    : spawnSync(process.execPath, args, { stdio: 'inherit' });
   process.exit(run.status ?? 1);
 }
 
@@ -445,7 +454,9 @@ if (!(easeSum > 0)) throw new Error('ease warm-up');
 const contenders = [floor(), casteljau(), gsapContender(), tweenJs(), animeJs(), motionContender()];
 const fmt = (x: number, d = 1) => (x >= 100 ? x.toFixed(0) : x.toFixed(d));
 
-console.log(`node ${process.version}, ${new Date(performance.timeOrigin).toISOString()}`);
+console.log(
+  `node ${process.version}, ${new Date(performance.timeOrigin).toISOString()}, ${process.env.BENCH_PINNED === undefined ? 'not pinned' : `pinned to CPU ${process.env.BENCH_PINNED}`}`,
+);
 for (const n of [1_000, 10_000, 100_000]) {
   const rows: [string, Result][] = [];
   for (const c of contenders) {

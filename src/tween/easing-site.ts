@@ -6,11 +6,15 @@
  * site that has only seen closures of one function literal (its feedback is then that
  * literal's feedback cell), and never one that has seen two literals (megamorphic). With one
  * call site, a scheduler whose tweens mix `ease`, `steps(4)` and a user's function (or a
- * process that once ran another easing there) allocates on every frame. So the loop has
+ * process that once ran another easing there) allocates on every frame. So the loop's plain
+ * path (the steady state of a `{ key: [a, b] }` tween: direction normal, iteration 0) has
  * `EASING_SITES` call sites, and each easing family (the closures of one function literal)
  * gets its own, module-wide (the feedback belongs to the loop's code, which every scheduler
  * shares): the first `EASING_SITES − 1` families seen in the process take one each, every
- * later one shares the last.
+ * later one shares the last. The general path (other directions and iterations, a tween's
+ * first sample) keeps one call site, which inlines one family only: it is not the steady
+ * state of most tweens, and V8's inlining budget (920 bytes of bytecode per optimised
+ * function; a cubic-bezier takes 506 of them) would not hold a second copy of each family.
  *
  * Families: casteljau's own easings by their registered description (every cubic-bezier and
  * `ease*` keyword of the exact solver is one closure of `exactEasing`, every `steps` one of

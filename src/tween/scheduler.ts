@@ -1208,12 +1208,6 @@ export class Scheduler {
     for (let i = 0; i < this._count; i++) {
       const o = i * Row.STRIDE;
       const flags = data[o + Row.FLAGS] as number;
-      // The easing's input, and whether this is the plain path (else the general one, whose
-      // iteration and direction are kept for after the easing call).
-      let x = 0;
-      let plain = false;
-      let iteration = 0;
-      let reversed = false;
       if ((flags & Flag.PLAIN) !== 0) {
         // The general body below in iteration 0 of a plain row. lo = delay, and local > delay
         // iff local − delay > 0 (an exact sign), local = delay iff it is 0. overall < 1 implies
@@ -1226,15 +1220,34 @@ export class Scheduler {
           (activeTime > 0 || (activeTime === 0 && rate > 0)) &&
           local < (data[o + Row.HI] as number)
         ) {
-          x = activeTime / (data[o + Row.DURATION] as number) + 0;
-          plain = x < 1;
+          const overall = activeTime / (data[o + Row.DURATION] as number) + 0;
+          if (overall < 1) {
+            // From the easing family's own call site (`./easing-site`): each `_easeN` is a
+            // distinct call site whose feedback sees one family only, so V8 inlines each
+            // family's easing here and nothing is boxed. They must stay distinct methods (a
+            // minifier may merge identical branches of one expression, never two methods).
+            const site = flags >> Flag.SITE;
+            const easing = easings[i] as BeforeFlagEasing;
+            const progress =
+              site === 0
+                ? this._ease0(easing, overall)
+                : site === 1
+                  ? this._ease1(easing, overall)
+                  : site === 2
+                    ? this._ease2(easing, overall)
+                    : site === 3
+                      ? this._ease3(easing, overall)
+                      : site === 4
+                        ? this._ease4(easing, overall)
+                        : this._ease5(easing, overall);
+            (targets[i] as Record<string, unknown>)[keys[i] as string] =
+              (data[o + Row.A] as number) * (1 - progress) + (data[o + Row.B] as number) * progress;
+            if (((flags >> 3) & Ev.UPDATE) !== 0) this._enqueue(active[i] as Tween, Ev.UPDATE);
+            continue;
+          }
         }
       }
-      if (!plain) {
-        if (flags === 0) {
-          if (this._sampleSlow(active[i] as Tween, time)) i--;
-          continue;
-        }
+      if (flags !== 0) {
         if ((flags & Flag.PENDING) !== 0) {
           this._resolveInline(active[i] as Tween, o);
           i--;
@@ -1246,68 +1259,42 @@ export class Scheduler {
         const lo = data[o + Row.LO] as number;
         // At local = lo the phase is active playing forwards, before playing backwards.
         if (
-          !(
-            (local > lo || (local === lo && (data[o + Row.RATE] as number) > 0)) &&
-            local < (data[o + Row.HI] as number) &&
-            activeTime < (data[o + Row.ACTIVE_DURATION] as number)
-          )
+          (local > lo || (local === lo && (data[o + Row.RATE] as number) > 0)) &&
+          local < (data[o + Row.HI] as number) &&
+          activeTime < (data[o + Row.ACTIVE_DURATION] as number)
         ) {
-          if (this._sampleSlow(active[i] as Tween, time)) i--;
+          const overall =
+            activeTime / (data[o + Row.DURATION] as number) +
+            (data[o + Row.ITERATION_START] as number);
+          // overall ≥ 0 and finite here, where overall − floor(overall) is exact and equals the
+          // spec's overall % 1 (a C call in V8) bit for bit.
+          const iteration = Math.floor(overall);
+          const simple = overall - iteration;
+          const d = (flags >> 1) & 3;
+          const reversed = d === 1 || (d > 1 && (iteration % 2 !== 0) === (d === 2));
+          const progress = (easings[i] as BeforeFlagEasing)(reversed ? 1 - simple : simple, false);
+          const target = targets[i] as Record<string, unknown> | null;
+          let events: number = Ev.UPDATE;
+          if (iteration !== data[o + Row.ITERATION]) {
+            data[o + Row.ITERATION] = iteration;
+            if ((flags & Flag.PLAIN_ROW) !== 0) {
+              data[o + Row.FLAGS] = iteration === 0 ? flags | Flag.PLAIN : flags & ~Flag.PLAIN;
+            }
+            events = this._newIteration(active[i] as Tween, iteration);
+          }
+          if (target !== null && events !== Ev.FIRST) {
+            target[keys[i] as string] =
+              (data[o + Row.A] as number) * (1 - progress) + (data[o + Row.B] as number) * progress;
+          } else if (!this._applyFast(i, progress, iteration, reversed)) {
+            i--;
+            continue;
+          }
+          events &= flags >> 3;
+          if (events !== 0) this._enqueue(active[i] as Tween, events);
           continue;
         }
-        const overall =
-          activeTime / (data[o + Row.DURATION] as number) +
-          (data[o + Row.ITERATION_START] as number);
-        // overall ≥ 0 and finite here, where overall − floor(overall) is exact and equals the
-        // spec's overall % 1 (a C call in V8) bit for bit.
-        iteration = Math.floor(overall);
-        const simple = overall - iteration;
-        const d = (flags >> 1) & 3;
-        reversed = d === 1 || (d > 1 && (iteration % 2 !== 0) === (d === 2));
-        x = reversed ? 1 - simple : simple;
       }
-      // The one easing call of the loop, from the easing's own call site (`./easing-site`):
-      // each `_easeN` is a distinct call site whose feedback sees one easing family only, so
-      // V8 inlines each family's easing here once and nothing is boxed. They must stay
-      // distinct methods (a minifier may merge identical branches, never two methods).
-      const site = flags >> Flag.SITE;
-      const easing = easings[i] as BeforeFlagEasing;
-      const progress =
-        site === 0
-          ? this._ease0(easing, x)
-          : site === 1
-            ? this._ease1(easing, x)
-            : site === 2
-              ? this._ease2(easing, x)
-              : site === 3
-                ? this._ease3(easing, x)
-                : site === 4
-                  ? this._ease4(easing, x)
-                  : this._ease5(easing, x);
-      if (plain) {
-        (targets[i] as Record<string, unknown>)[keys[i] as string] =
-          (data[o + Row.A] as number) * (1 - progress) + (data[o + Row.B] as number) * progress;
-        if (((flags >> 3) & Ev.UPDATE) !== 0) this._enqueue(active[i] as Tween, Ev.UPDATE);
-        continue;
-      }
-      const target = targets[i] as Record<string, unknown> | null;
-      let events: number = Ev.UPDATE;
-      if (iteration !== data[o + Row.ITERATION]) {
-        data[o + Row.ITERATION] = iteration;
-        if ((flags & Flag.PLAIN_ROW) !== 0) {
-          data[o + Row.FLAGS] = iteration === 0 ? flags | Flag.PLAIN : flags & ~Flag.PLAIN;
-        }
-        events = this._newIteration(active[i] as Tween, iteration);
-      }
-      if (target !== null && events !== Ev.FIRST) {
-        target[keys[i] as string] =
-          (data[o + Row.A] as number) * (1 - progress) + (data[o + Row.B] as number) * progress;
-      } else if (!this._applyFast(i, progress, iteration, reversed)) {
-        i--;
-        continue;
-      }
-      events &= flags >> 3;
-      if (events !== 0) this._enqueue(active[i] as Tween, events);
+      if (this._sampleSlow(active[i] as Tween, time)) i--;
     }
   }
 
