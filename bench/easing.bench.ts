@@ -319,7 +319,9 @@ const base = rows[0] as Row;
 const f1 = (v: number): string => (v >= 100 ? v.toFixed(0) : v.toFixed(1));
 const fe = (v: number): string => (v === 0 ? '0' : v.toExponential(1));
 const fr = (v: number, b: number): string => (v / b).toFixed(2);
-console.log(`node ${process.version}, ${ROUNDS} rounds, median ns per call`);
+console.log(
+  `node ${process.version}, ${ROUNDS} rounds, median ns per call, ${process.env.BENCH_PINNED === undefined ? 'not pinned' : `pinned to CPU ${process.env.BENCH_PINNED}`}`,
+);
 console.log(
   '| contender | (a) hot curve ns | ratio | (b) 1000 curves ns | ratio | (c) construct ns | ratio | (c′) construct + 1st call ns | ratio | max err (a) | max err (b) |',
 );
