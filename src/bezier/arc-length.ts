@@ -430,6 +430,26 @@ function cauchyReaches(nd: number[], o: number, dt: number): boolean {
   );
 }
 
+/** dτ/du at u from the coefficients at c[k …] (see `hermiteInverse`). */
+function inverseSlope(c: number[], k: number, u: number): number {
+  const x = u - 1;
+  const u2 = u * u;
+  const u5 = u2 * u2 * u;
+  const taylor =
+    c[k] + u * (2 * c[k + 1] + u * (3 * c[k + 2] + u * (4 * c[k + 3] + u * 5 * c[k + 4])));
+  const rest =
+    c[k + 5] + x * (c[k + 6] + x * (c[k + 7] + x * (c[k + 8] + x * (c[k + 9] + x * c[k + 10]))));
+  const slope =
+    c[k + 6] + x * (2 * c[k + 7] + x * (3 * c[k + 8] + x * (4 * c[k + 9] + x * 5 * c[k + 10])));
+  return taylor + u5 * (6 * rest + u * slope);
+}
+
+/**
+ * max over [0, 1] of (4u(1 − u))⁶·|u − ½|, at (u − ½)² = 1/52: the most a slope G′ of the
+ * interpolant's scaled error adds to its peak (see `gridInterval`).
+ */
+const TILT = 0.0858;
+
 /** τ(u) from the coefficients at c[k …] (see `hermiteInverse`). */
 function inverseAt(c: number[], k: number, u: number): number {
   const x = u - 1;
@@ -501,11 +521,21 @@ function newtonRow(r: Refiner, a: number, b: number, flag: number): void {
   r.n++;
 }
 
+/** Appends the halves a–c and c–b (lengths A and B) of an interval, each with its inverse. */
+function appendHalves(r: Refiner, a: number, c: number, b: number, A: number, B: number): void {
+  r.ds = A;
+  hermiteInverse(nodes, a, c, rows, row(r, a, c, 0));
+  r.n++;
+  r.ds = B;
+  hermiteInverse(nodes, c, b, rows, row(r, c, b, 0));
+  r.n++;
+}
+
 /**
  * Refines the interval between nodes a and b (its length in wst[depth]) and appends its
- * accepted intervals; `pre` is the slot of its check node when the caller computed it, else −1.
+ * accepted intervals.
  */
-function refine(r: Refiner, a: number, b: number, depth: number, pre: number): void {
+function refine(r: Refiner, a: number, b: number, depth: number): void {
   const nd = nodes;
   const ta = nd[a];
   const tb = nd[b];
@@ -516,10 +546,10 @@ function refine(r: Refiner, a: number, b: number, depth: number, pre: number): v
   if (!(W > 0)) return;
   const zeroA = nd[a + 1] * dt <= ZERO_SPEED * W;
   const zeroB = nd[b + 1] * dt <= ZERO_SPEED * W;
-  // The check node's slot: the one the caller filled (pre), or the next free one.
+  // The check node's slot: the next free one.
   const mark = r.top;
-  const c = pre >= 0 ? pre : mark;
-  if (pre < 0) r.top += NODE;
+  const c = mark;
+  r.top += NODE;
   let A: number;
   let B: number;
   if (zeroA || zeroB) {
@@ -536,10 +566,8 @@ function refine(r: Refiner, a: number, b: number, depth: number, pre: number): v
     nd[c] = tc;
     node(nd, c);
   } else {
-    if (pre < 0) {
-      nd[c] = checkT(nd, a, b, W);
-      node(nd, c);
-    }
+    nd[c] = checkT(nd, a, b, W);
+    node(nd, c);
     A = hermiteLength(nd, a, c);
     B = hermiteLength(nd, c, b);
     // The halves' sum is about 4096× more accurate than W: |A + B − W| measures W's error
@@ -561,12 +589,7 @@ function refine(r: Refiner, a: number, b: number, depth: number, pre: number): v
       }
       if (invErr <= LOOSE * invTol2) {
         r.top = mark;
-        r.ds = A;
-        hermiteInverse(nd, a, c, rows, row(r, a, c, 0));
-        r.n++;
-        r.ds = B;
-        hermiteInverse(nd, c, b, rows, row(r, c, b, 0));
-        r.n++;
+        appendHalves(r, a, c, b, A, B);
         return;
       }
     }
@@ -578,9 +601,9 @@ function refine(r: Refiner, a: number, b: number, depth: number, pre: number): v
     }
   }
   wst[depth + 1] = A;
-  refine(r, a, c, depth + 1, -1);
+  refine(r, a, c, depth + 1);
   wst[depth + 1] = B;
-  refine(r, c, b, depth + 1, -1);
+  refine(r, c, b, depth + 1);
   r.top = mark;
 }
 
@@ -632,7 +655,7 @@ function gl4Halves(f: Flat, i: number, a: number, b: number): number {
  * Method: a segment whose speed may vanish is cut where its speed is stationary (cusps and
  * collapsed handles land on interval boundaries, as do segment joins; see `pieces`); a 2D cubic
  * whose speed keeps clear of zero starts from a grid of intervals sized from the zeros of |B′|²
- * (`gridSegment`); each piece is then halved adaptively. At every
+ * (`gridSegment`, checked as `gridInterval` says); each piece is then halved adaptively. At every
  * interval end (a node) the speed's Taylor coefficients to fifth order come from the hodograph
  * (a square-root series), and from them those of the inverse t(s) (series reversion). Between
  * two nodes the length is the two-point Hermite rule on the speed data (exact for degree 11)
@@ -700,7 +723,7 @@ export function arcLength<P extends Point>(
     r.top = NODE * nb;
     for (let k = 0; k + 1 < nb; k++) {
       wst[0] = lens[k];
-      refine(r, NODE * k, NODE * (k + 1), 0, -1);
+      refine(r, NODE * k, NODE * (k + 1), 0);
     }
   }
   const L = r.s;
@@ -787,16 +810,14 @@ function reachWidth(u: number, b: number): number {
 
 /**
  * Builds the current segment (r.i) from a grid of intervals each within GRID_REACH of the known
- * zeros of P (the last two share what is left) and returns its length: the adaptive halving then
- * starts at intervals that can pass, instead of halving down to them from [0, 1] one check (one
- * node) at a time. Called only when every zero keeps CLEAR from [0, 1], so each step is at least
- * about CLEAR/GRID_REACH. Grid node k sits in slot 2k and the check node of interval k in slot
- * 2k + 1, all computed in one loop before any test: independent work the processor overlaps
- * with the grid's own chain of steps.
+ * zeros of P (the last two share what is left): the adaptive halving then starts at intervals
+ * that can pass, instead of halving down to them from [0, 1] one check (one node) at a time.
+ * Called only when every zero keeps CLEAR from [0, 1], so each step is at least about
+ * CLEAR/GRID_REACH. Grid node k sits in slot 2k and the check node of interval k, at its middle
+ * parameter, in slot 2k + 1; all of them, and the Hermite lengths of the halves, come in one loop
+ * before any test (independent work the processor overlaps with the grid's chain of steps).
  */
 function gridSegment(r: Refiner, accuracy: number): void {
-  const f = r.f;
-  const i = r.i;
   let nd = nodeSpace(NODE * (3 + MAX_DEPTH + 2));
   nd[0] = 0;
   node(nd, 0);
@@ -815,23 +836,86 @@ function gridSegment(r: Refiner, accuracy: number): void {
     const a = 2 * NODE * k;
     nd = nodeSpace(a + NODE * (3 + MAX_DEPTH + 2));
     nd[a + 2 * NODE] = next;
+    nd[a + NODE] = 0.5 * (t + next);
     node(nd, a + 2 * NODE);
-    const W = pieceLength(f, i, a, a + 2 * NODE);
-    setLen(k, W);
-    rough += W;
-    nd[a + NODE] = checkT(nd, a, a + 2 * NODE, W);
     node(nd, a + NODE);
+    const A = hermiteLength(nd, a, a + NODE);
+    const B = hermiteLength(nd, a + NODE, a + 2 * NODE);
+    setLen(2 * k, A);
+    setLen(2 * k + 1, B);
+    rough += A + B;
     k++;
     if (next === 1) break;
     t = next;
   }
   r.invTol = 0.5 * accuracy * rough;
   r.top = NODE * (2 * k + 1);
-  for (let j = 0; j < k; j++) {
-    const a = 2 * NODE * j;
-    wst[0] = lens[j];
-    refine(r, a, a + 2 * NODE, 0, a + NODE);
+  for (let j = 0; j < k; j++) gridInterval(r, j);
+}
+
+/**
+ * Tests and appends grid interval j, between nodes a = 2j and a + 2 (slots of NODE), whose check
+ * node a + 1 sits at its middle parameter and splits its length into A and B = lens[2j],
+ * lens[2j + 1] (Hermite rules, about 4096× closer than one over the whole: their sum is the
+ * interval's length).
+ *
+ * The inverse τ(u) over the whole is built first (as the row it would be), then compared with
+ * the check node: the true τ is ½ at u_c = A/(A + B), so the distance error there is
+ * E(u_c) = (τ(u_c) − ½)·dt·v(t_c), and its slope E′(u_c) = τ′(u_c)·dt·v(t_c) − (A + B). A
+ * two-point Hermite interpolant with six conditions at each end errs by ω(u)·G(u),
+ * ω = (4u(1 − u))⁶, G smooth: from E and E′ at u_c come G and G′, and with G linear the peak of
+ * |ω·G| is at most |G(½)| + TILT·|G′| (a zero of P near one end tilts G; the slope term caught
+ * the intervals whose error peaked up to 1.36× above |G(½)| in the 2D-cubic sweeps). That peak
+ * is held to `accuracy`/2 × (segment length), as `refine` holds the middle error; within LOOSE×
+ * of it both halves are accepted unchecked, else they are refined.
+ * No reach test: grid intervals reach by construction (GRID_REACH > REACH).
+ */
+function gridInterval(r: Refiner, j: number): void {
+  const nd = nodes;
+  // Lengths from `lens`, not as arguments: doubles passed to a call that is not inlined are boxed.
+  const A = lens[2 * j];
+  const B = lens[2 * j + 1];
+  const a = 2 * NODE * j;
+  const c = a + NODE;
+  const b = c + NODE;
+  const W = A + B;
+  // A meaningless length (no finite Taylor data): the general path decides.
+  if (!(A > 0 && B > 0)) {
+    wst[0] = W;
+    refine(r, a, b, 0);
+    return;
   }
+  r.ds = W;
+  const p = row(r, a, b, 0);
+  hermiteInverse(nd, a, b, rows, p);
+  // The error E(u) = s(t(τ(u))) − s_a − u·W and its slope at u_c, in distance units.
+  const u = A / W;
+  const vdt = (nd[b] - nd[a]) * nd[c + 1];
+  const e = (inverseAt(rows, p, u) - 0.5) * vdt;
+  const e1 = inverseSlope(rows, p, u) * vdt - W;
+  // E = ω·G with ω = (4u(1 − u))⁶: G and G′ at u_c, then the peak of ω·G for G linear.
+  const q = 4 * u * (1 - u);
+  const q2 = q * q;
+  const om = q2 * q2 * q2;
+  const g = e / om;
+  const g1 = (e1 - 24 * q2 * q2 * q * (1 - 2 * u) * g) / om;
+  // Compared without dividing: a NaN fails every test and splits.
+  const err = Math.abs(g + g1 * (0.5 - u)) + TILT * Math.abs(g1);
+  const tol = r.invTol;
+  if (err <= tol) {
+    r.n++;
+    return;
+  }
+  // Not accepted: undo the row's advance of r.s (it is overwritten below).
+  r.s -= W;
+  if (err <= LOOSE * tol) {
+    appendHalves(r, a, c, b, A, B);
+    return;
+  }
+  wst[1] = A;
+  refine(r, a, c, 1);
+  wst[1] = B;
+  refine(r, c, b, 1);
 }
 
 /** The node scratch with room for n numbers (grown in place, keeping its contents). */
