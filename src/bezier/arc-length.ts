@@ -324,6 +324,35 @@ function hermiteMid(nd: number[], a: number, b: number, W: number): number {
 }
 
 /**
+ * Writes to slope[0] E′(½) = v(t_c)·dt·τ′(½) − W, W = wst[depth], the slope at u = ½ of the distance error of the
+ * interpolant `hermiteInverse` would build between nodes a and b, with the check node c at its middle
+ * distance: τ′(½) = Σⱼ hⱼ·(Aⱼ − (−1)ʲBⱼ) over the normalized Taylor coefficients at both ends,
+ * hⱼ the derivatives at ½ of the two-point Taylor basis (exact rationals).
+ */
+function midSlope(nd: number[], a: number, b: number, c: number, depth: number): void {
+  // W from wst and the result to `slope`: double arguments and results of a call that is not
+  // inlined are boxed.
+  const W = wst[depth];
+  const dt = nd[b] - nd[a];
+  const s1 = W / dt;
+  const s2 = s1 * W;
+  const s3 = s2 * W;
+  const s4 = s3 * W;
+  const s5 = s4 * W;
+  const d =
+    693 / 256 -
+    (437 / 512) * (nd[a + 7] + nd[b + 7]) * s1 -
+    (61 / 256) * (nd[a + 8] - nd[b + 8]) * s2 -
+    (57 / 1024) * (nd[a + 9] + nd[b + 9]) * s3 -
+    (5 / 512) * (nd[a + 10] - nd[b + 10]) * s4 -
+    (1 / 1024) * (nd[a + 11] + nd[b + 11]) * s5;
+  slope[0] = nd[c + 1] * dt * d - W;
+}
+
+/** The result of `midSlope`. */
+const slope = /*#__PURE__*/ zeros(1);
+
+/**
  * Distance, in units of an interval's dt, that every complex zero of P = |B′|² must keep from the
  * interval: beyond the nearest zero the speed's and the inverse's series diverge, and within a
  * few dt of one the Hermite rules' error need not peak at the middle, where it is checked. At
@@ -416,12 +445,13 @@ const CAUCHY_MARGIN = 0.5;
 
 /**
  * Whether P = |B′|² has no zero (real or complex) within dt of the node at o, where its zeros are
- * not known: true when Σₖ₌₁ |pₖ|dtᵏ < p₀ (then |P − p₀| < p₀ on that disc; the terms from k = 6
+ * not known (dt = t_b − t_a): true when Σₖ₌₁ |pₖ|dtᵏ < p₀ (then |P − p₀| < p₀ on that disc; the terms from k = 6
  * on are bounded by their sum times dt⁶, as dt ≤ 1). A Cauchy bound: it can understate the
  * distance to the nearest zero several times over (hence the exact `reaches` where it can).
  */
-function cauchyReaches(nd: number[], o: number, dt: number): boolean {
-  const r = Math.abs(dt);
+function cauchyReaches(nd: number[], o: number, a: number, b: number): boolean {
+  // dt from the nodes a and b: a double argument would be boxed where this is not inlined.
+  const r = Math.abs(nd[b] - nd[a]);
   const r2 = r * r;
   return (
     r * (nd[o + 12] + r * (nd[o + 13] + r * (nd[o + 14] + r * (nd[o + 15] + r * nd[o + 16])))) +
@@ -542,7 +572,7 @@ function refine(r: Refiner, a: number, b: number, depth: number): void {
   const dt = tb - ta;
   let W = wst[depth];
   // A parent whose Taylor data did not reach this far can hand down a meaningless length.
-  if (!(W > 0)) W = gl4(r.f, r.i, ta, tb);
+  if (!(W > 0)) W = wst[depth] = gl4(r.f, r.i, ta, tb);
   if (!(W > 0)) return;
   const zeroA = nd[a + 1] * dt <= ZERO_SPEED * W;
   const zeroB = nd[b + 1] * dt <= ZERO_SPEED * W;
@@ -576,10 +606,14 @@ function refine(r: Refiner, a: number, b: number, depth: number): void {
     // The check trusts the error to peak at the middle, as its O(W¹²) term says; where the
     // interval outruns the end nodes' Taylor data (a complex zero of P near) it need not: split.
     const reach =
-      rootCount >= 0 ? reaches(ta, tb) : cauchyReaches(nd, a, dt) && cauchyReaches(nd, b, dt);
-    const invErr = reach ? Math.abs(A - B) : Number.POSITIVE_INFINITY;
+      rootCount >= 0 ? reaches(ta, tb) : cauchyReaches(nd, a, a, b) && cauchyReaches(nd, b, a, b);
+    // |A − B| is twice the middle error E(½); its slope there bounds how far the peak can drift
+    // above it (as in `gridInterval`, where E′ caught off-middle peaks), added where it matters.
+    let invErr = reach ? Math.abs(A - B) : Number.POSITIVE_INFINITY;
     const invTol2 = (rootCount >= 0 ? 2 : 2 * CAUCHY_MARGIN) * r.invTol;
-    if (lengthOk) {
+    if (lengthOk && invErr <= LOOSE * invTol2) {
+      midSlope(nd, a, b, c, depth);
+      invErr += 2 * TILT * Math.abs(slope[0]);
       if (invErr <= invTol2) {
         r.top = mark;
         r.ds = A + B;

@@ -69,29 +69,31 @@ function degree(n: number): number[] {
 
 /** Validates a curve or a path and builds its flat form. */
 export function toFlat(fn: string, param: string, input: unknown): Flat {
-  let curves: readonly Curve<Point>[];
-  let closed = false;
-  /** A single curve's dimension, validated once here (0 for a path). */
-  let single: 0 | 2 | 3 = 0;
   if (Array.isArray(input)) {
-    single = curveDimension(fn, param, input, 1);
-    curves = [input as Curve<Point>];
-  } else if (isPath(input)) {
-    const segs = input.segments as unknown;
-    if (!Array.isArray(segs)) typeError(fn, `${param}.segments`, 'an array of segments', segs);
-    if (segs.length === 0) rangeError(fn, `${param}.segments`, 'a non-empty array', segs);
-    curves = segs as readonly Curve<Point>[];
-    closed = input.closed === true;
-  } else {
-    typeError(fn, param, 'a curve (array of points) or a path', input);
+    // A single curve: no list of curves, and the shared offsets.
+    const dim = curveDimension(fn, param, input, 1);
+    const c = input as Curve<Point>;
+    const n = c.length - 1;
+    const ctrl = doubles(3 * (n + 1));
+    const hod = doubles(3 * Math.max(n, 1));
+    const hod2 = doubles(3 * Math.max(n - 1, 1));
+    fill(c, ctrl, 0, hod, 0, hod2, 0);
+    const deg = degree(n);
+    return { dim, count: 1, closed: false, deg, off: AT0, ctrl, hoff: AT0, hod, h2off: AT0, hod2 };
   }
+  if (!isPath(input)) typeError(fn, param, 'a curve (array of points) or a path', input);
+  const segs = input.segments as unknown;
+  if (!Array.isArray(segs)) typeError(fn, `${param}.segments`, 'an array of segments', segs);
+  if (segs.length === 0) rangeError(fn, `${param}.segments`, 'a non-empty array', segs);
+  const curves = segs as readonly Curve<Point>[];
+  const closed = input.closed === true;
   let dim: 2 | 3 = 2;
   let points = 0;
   let hpoints = 0;
   let h2points = 0;
   for (let i = 0; i < curves.length; i++) {
-    const name = single !== 0 ? param : `${param}.segments[${i}]`;
-    const d = single !== 0 ? single : curveDimension(fn, name, curves[i], 1);
+    const name = `${param}.segments[${i}]`;
+    const d = curveDimension(fn, name, curves[i], 1);
     if (i === 0) dim = d;
     else if (d !== dim) typeError(fn, name, `${dim}D points like the first segment`, curves[i]);
     const n = curves[i].length;
@@ -100,11 +102,10 @@ export function toFlat(fn: string, param: string, input: unknown): Flat {
     h2points += Math.max(n - 2, 1);
   }
   const count = curves.length;
-  const deg = count === 1 ? degree(curves[0].length - 1) : doubles(count);
-  // A single segment starts every array at 0: share one read-only [0] (no Flat is ever written).
-  const off = count === 1 ? AT0 : doubles(count);
-  const hoff = count === 1 ? AT0 : doubles(count);
-  const h2off = count === 1 ? AT0 : doubles(count);
+  const deg = doubles(count);
+  const off = doubles(count);
+  const hoff = doubles(count);
+  const h2off = doubles(count);
   const ctrl = doubles(3 * points);
   const hod = doubles(3 * hpoints);
   const hod2 = doubles(3 * h2points);
@@ -114,30 +115,35 @@ export function toFlat(fn: string, param: string, input: unknown): Flat {
   for (let i = 0; i < count; i++) {
     const c = curves[i];
     const n = c.length - 1;
-    if (count > 1) {
-      deg[i] = n;
-      off[i] = o;
-      hoff[i] = ho;
-      h2off[i] = h2o;
-    }
-    for (let j = 0; j <= n; j++) {
-      const p = c[j];
-      ctrl[o + 3 * j] = p.x;
-      ctrl[o + 3 * j + 1] = p.y;
-      ctrl[o + 3 * j + 2] = p.z ?? 0;
-    }
-    for (let j = 0; j < n; j++) {
-      for (let k = 0; k < 3; k++)
-        hod[ho + 3 * j + k] = n * (ctrl[o + 3 * j + 3 + k] - ctrl[o + 3 * j + k]);
-    }
-    for (let j = 0; j < n - 1; j++) {
-      for (let k = 0; k < 3; k++) {
-        hod2[h2o + 3 * j + k] = (n - 1) * (hod[ho + 3 * j + 3 + k] - hod[ho + 3 * j + k]);
-      }
-    }
+    deg[i] = n;
+    off[i] = o;
+    hoff[i] = ho;
+    h2off[i] = h2o;
+    fill(c, ctrl, o, hod, ho, hod2, h2o);
     o += 3 * (n + 1);
     ho += 3 * Math.max(n, 1);
     h2o += 3 * Math.max(n - 1, 1);
   }
   return { dim, count, closed, deg, off, ctrl, hoff, hod, h2off, hod2 };
+}
+
+/** Writes curve c's control points, hodograph and second hodograph at the given offsets. */
+function fill(
+  c: Curve<Point>,
+  ctrl: number[],
+  o: number,
+  hod: number[],
+  ho: number,
+  hod2: number[],
+  h2o: number,
+): void {
+  const n = c.length - 1;
+  for (let j = 0; j <= n; j++) {
+    const p = c[j];
+    ctrl[o + 3 * j] = p.x;
+    ctrl[o + 3 * j + 1] = p.y;
+    ctrl[o + 3 * j + 2] = p.z ?? 0;
+  }
+  for (let j = 0; j < 3 * n; j++) hod[ho + j] = n * (ctrl[o + j + 3] - ctrl[o + j]);
+  for (let j = 0; j < 3 * (n - 1); j++) hod2[h2o + j] = (n - 1) * (hod[ho + j + 3] - hod[ho + j]);
 }
