@@ -927,15 +927,14 @@ function gridInterval(r: Refiner, j: number): void {
   const vdt = (nd[b] - nd[a]) * nd[c + 1];
   const e = (inverseAt(rows, p, u) - 0.5) * vdt;
   const e1 = inverseSlope(rows, p, u) * vdt - W;
-  // E = ω·G with ω = (4u(1 − u))⁶: G and G′ at u_c, then the peak of ω·G for G linear.
+  // E = ω·G with ω = (4u(1 − u))⁶: G = E/ω and G′ = (E′ω − ω′E)/ω² at u_c, then the peak of
+  // ω·G for G linear; all scaled by ω² (no division; a NaN fails every test and splits).
   const q = 4 * u * (1 - u);
   const q2 = q * q;
   const om = q2 * q2 * q2;
-  const g = e / om;
-  const g1 = (e1 - 24 * q2 * q2 * q * (1 - 2 * u) * g) / om;
-  // Compared without dividing: a NaN fails every test and splits.
-  const err = Math.abs(g + g1 * (0.5 - u)) + TILT * Math.abs(g1);
-  const tol = r.invTol;
+  const g1 = e1 * om - 24 * q2 * q2 * q * (1 - 2 * u) * e;
+  const err = Math.abs(e * om + g1 * (0.5 - u)) + TILT * Math.abs(g1);
+  const tol = r.invTol * om * om;
   if (err <= tol) {
     r.n++;
     return;

@@ -70,16 +70,32 @@ function degree(n: number): number[] {
 /** Validates a curve or a path and builds its flat form. */
 export function toFlat(fn: string, param: string, input: unknown): Flat {
   if (Array.isArray(input)) {
-    // A single curve: no list of curves, and the shared offsets.
-    const dim = curveDimension(fn, param, input, 1);
-    const c = input as Curve<Point>;
+    // A single curve: no list of curves, and the shared offsets. Each point is read once,
+    // checked as `curveDimension` checks it and copied; where one fails, that function checks
+    // again from the start and throws its message.
+    const c = input as readonly unknown[];
     const n = c.length - 1;
-    const ctrl = doubles(3 * (n + 1));
+    const ctrl = doubles(3 * Math.max(n + 1, 1));
     const hod = doubles(3 * Math.max(n, 1));
     const hod2 = doubles(3 * Math.max(n - 1, 1));
-    fill(c, ctrl, 0, hod, 0, hod2, 0);
+    let dim = n < 0 ? 0 : copyPoints(c, ctrl);
+    if (dim === 0) {
+      dim = curveDimension(fn, param, input, 1);
+      fill(input as Curve<Point>, ctrl, 0, hod, 0, hod2, 0);
+    } else derivatives(n, ctrl, 0, hod, 0, hod2, 0);
     const deg = degree(n);
-    return { dim, count: 1, closed: false, deg, off: AT0, ctrl, hoff: AT0, hod, h2off: AT0, hod2 };
+    return {
+      dim: dim === 3 ? 3 : 2,
+      count: 1,
+      closed: false,
+      deg,
+      off: AT0,
+      ctrl,
+      hoff: AT0,
+      hod,
+      h2off: AT0,
+      hod2,
+    };
   }
   if (!isPath(input)) typeError(fn, param, 'a curve (array of points) or a path', input);
   const segs = input.segments as unknown;
@@ -127,6 +143,32 @@ export function toFlat(fn: string, param: string, input: unknown): Flat {
   return { dim, count, closed, deg, off, ctrl, hoff, hod, h2off, hod2 };
 }
 
+/**
+ * Copies the points of a single curve into ctrl (three numbers each) and returns their
+ * dimension, or 0 at the first point `curveDimension` would reject (not an object, a coordinate
+ * that is not a finite number, a z on some points only).
+ */
+function copyPoints(c: readonly unknown[], ctrl: number[]): 0 | 2 | 3 {
+  const first = c[0];
+  if (typeof first !== 'object' || first === null) return 0;
+  const dim = (first as { z?: unknown }).z === undefined ? 2 : 3;
+  for (let j = 0; j < c.length; j++) {
+    const p = c[j];
+    if (typeof p !== 'object' || p === null) return 0;
+    const { x, y, z } = p as { x?: unknown; y?: unknown; z?: unknown };
+    if (typeof x !== 'number' || x - x !== 0 || typeof y !== 'number' || y - y !== 0) return 0;
+    ctrl[3 * j] = x;
+    ctrl[3 * j + 1] = y;
+    if (dim === 2) {
+      if (z !== undefined) return 0;
+    } else {
+      if (typeof z !== 'number' || z - z !== 0) return 0;
+      ctrl[3 * j + 2] = z;
+    }
+  }
+  return dim;
+}
+
 /** Writes curve c's control points, hodograph and second hodograph at the given offsets. */
 function fill(
   c: Curve<Point>,
@@ -144,6 +186,19 @@ function fill(
     ctrl[o + 3 * j + 1] = p.y;
     ctrl[o + 3 * j + 2] = p.z ?? 0;
   }
+  derivatives(n, ctrl, o, hod, ho, hod2, h2o);
+}
+
+/** The hodograph and second hodograph of the degree-n control points at ctrl[o …]. */
+function derivatives(
+  n: number,
+  ctrl: number[],
+  o: number,
+  hod: number[],
+  ho: number,
+  hod2: number[],
+  h2o: number,
+): void {
   for (let j = 0; j < 3 * n; j++) hod[ho + j] = n * (ctrl[o + j + 3] - ctrl[o + j]);
   for (let j = 0; j < 3 * (n - 1); j++) hod2[h2o + j] = (n - 1) * (hod[ho + j + 3] - hod[ho + j]);
 }
