@@ -81,8 +81,9 @@ export function toFlat(fn: string, param: string, input: unknown): Flat {
     let dim = n < 0 ? 0 : copyPoints(c, ctrl);
     if (dim === 0) {
       dim = curveDimension(fn, param, input, 1);
-      fill(input as Curve<Point>, ctrl, 0, hod, 0, hod2, 0);
-    } else derivatives(n, ctrl, 0, hod, 0, hod2, 0);
+      fill(input as Curve<Point>, ctrl, 0);
+    }
+    derivatives(n, ctrl, 0, hod, 0, hod2, 0);
     const deg = degree(n);
     return {
       dim: dim === 3 ? 3 : 2,
@@ -135,7 +136,8 @@ export function toFlat(fn: string, param: string, input: unknown): Flat {
     off[i] = o;
     hoff[i] = ho;
     h2off[i] = h2o;
-    fill(c, ctrl, o, hod, ho, hod2, h2o);
+    fill(c, ctrl, o);
+    derivatives(n, ctrl, o, hod, ho, hod2, h2o);
     o += 3 * (n + 1);
     ho += 3 * Math.max(n, 1);
     h2o += 3 * Math.max(n - 1, 1);
@@ -169,24 +171,14 @@ function copyPoints(c: readonly unknown[], ctrl: number[]): 0 | 2 | 3 {
   return dim;
 }
 
-/** Writes curve c's control points, hodograph and second hodograph at the given offsets. */
-function fill(
-  c: Curve<Point>,
-  ctrl: number[],
-  o: number,
-  hod: number[],
-  ho: number,
-  hod2: number[],
-  h2o: number,
-): void {
-  const n = c.length - 1;
-  for (let j = 0; j <= n; j++) {
+/** Writes curve c's control points at ctrl[o …] (z = 0 in 2D). */
+function fill(c: Curve<Point>, ctrl: number[], o: number): void {
+  for (let j = 0; j < c.length; j++) {
     const p = c[j];
     ctrl[o + 3 * j] = p.x;
     ctrl[o + 3 * j + 1] = p.y;
     ctrl[o + 3 * j + 2] = p.z ?? 0;
   }
-  derivatives(n, ctrl, o, hod, ho, hod2, h2o);
 }
 
 /** The hodograph and second hodograph of the degree-n control points at ctrl[o …]. */
