@@ -34,20 +34,22 @@ export function isPath(value: unknown): value is BezierPath {
 /** Zeros to copy from: a slice of a packed double array is the fastest way to allocate one. */
 const ZERO = /*#__PURE__*/ zeros(256);
 
-/** n zeros as packed doubles, like `zeros` but allocated faster (a literal or a slice). */
+/**
+ * n zeros as packed doubles, like `zeros` but allocated faster: a literal for the sizes of a
+ * cubic's, a quadratic's and a line's arrays (its 0.5 makes V8 store doubles; then zeroed), else
+ * a slice (a builtin call, about 10 ns more).
+ */
 export function doubles(n: number): number[] {
-  if (n === 1) {
-    const a = [0.5];
-    a[0] = 0;
-    return a;
-  }
-  if (n === 2) {
-    const a = [0.5, 0.5];
-    a[0] = 0;
-    a[1] = 0;
-    return a;
-  }
-  return n <= ZERO.length ? ZERO.slice(0, n) : zeros(n);
+  let a: number[];
+  if (n === 1) a = [0.5];
+  else if (n === 2) a = [0.5, 0];
+  else if (n === 3) a = [0.5, 0, 0];
+  else if (n === 6) a = [0.5, 0, 0, 0, 0, 0];
+  else if (n === 9) a = [0.5, 0, 0, 0, 0, 0, 0, 0, 0];
+  else if (n === 12) a = [0.5, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0];
+  else return n <= ZERO.length ? ZERO.slice(0, n) : zeros(n);
+  a[0] = 0;
+  return a;
 }
 
 /** The offsets of a single segment, shared by every single-curve Flat (read-only; doubles, like
