@@ -19,7 +19,6 @@
  * frame (best of 5 rounds); every object checked against 100·easing(progress).
  */
 import { spawnSync } from 'node:child_process';
-import { availableParallelism } from 'node:os';
 import {
   cubicBezier,
   ease,
@@ -40,18 +39,22 @@ if (!process.execArgv.some((a) => a.startsWith('--max-semi-space-size'))) {
     '--max-semi-space-size=256',
     ...process.argv.slice(1),
   ];
-  // One CPU for the whole run (BENCH_CPU, default the last), so that every contender runs on
-  // the same core: on the 2-vCPU VM of bench/tween.md, vCPU 0 runs every loop here 1.4–1.9×
-  // slower than vCPU 1, and an unpinned process lands on either and may move mid-run.
-  const cpu = process.env.BENCH_CPU ?? String(availableParallelism() - 1);
+  // BENCH_CPU=n pins the run to CPU n (Linux `taskset`): every contender on one core, for
+  // diagnosis (on the 2-vCPU VM of bench/tween.md one vCPU at times runs every loop here
+  // 1.4–1.9× slower than the other). Not the default: pinned, V8's background threads
+  // (concurrent sweeping after each full GC, compilation) share the timed thread's CPU.
+  const cpu = process.env.BENCH_CPU;
   const pinned =
-    process.platform === 'linux' && spawnSync('taskset', ['-c', cpu, 'true']).status === 0;
-  const run = pinned
-    ? spawnSync('taskset', ['-c', cpu, process.execPath, ...args], {
-        stdio: 'inherit',
-        env: { ...process.env, BENCH_PINNED: cpu },
-      })
-    : spawnSync(process.execPath, args, { stdio: 'inherit' });
+    cpu !== undefined &&
+    process.platform === 'linux' &&
+    spawnSync('taskset', ['-c', cpu, 'true']).status === 0;
+  const run =
+    pinned && cpu !== undefined
+      ? spawnSync('taskset', ['-c', cpu, process.execPath, ...args], {
+          stdio: 'inherit',
+          env: { ...process.env, BENCH_PINNED: cpu },
+        })
+      : spawnSync(process.execPath, args, { stdio: 'inherit' });
   process.exit(run.status ?? 1);
 }
 

@@ -6,14 +6,13 @@
  * 0 → 100 over 100 s with the same quadratic in-out easing function, all mid-flight.
  * Measured: ns per tween per frame, bytes allocated per frame (heapUsed delta over frames with
  * a semi-space large enough that no scavenge runs; "gc" marks a run where one did), create +
- * first frame per tween (cold, then warm: best of 5 fresh rounds), and the typed-array batch
+ * first frame per tween (cold, then warm: best of fresh rounds), and the typed-array batch
  * against its floor. Every contender's values are checked against 100·ease((t − t0)/100 s)
  * before its figures count.
  *
  *   npx tsx bench/tween.bench.ts          (re-runs itself with --expose-gc --max-semi-space-size=256)
  */
 import { spawnSync } from 'node:child_process';
-import { availableParallelism } from 'node:os';
 
 if (!process.execArgv.some((a) => a.startsWith('--max-semi-space-size'))) {
   const args = [
@@ -22,18 +21,22 @@ if (!process.execArgv.some((a) => a.startsWith('--max-semi-space-size'))) {
     '--max-semi-space-size=256',
     ...process.argv.slice(1),
   ];
-  // One CPU for the whole run (BENCH_CPU, default the last), so that every contender runs on
-  // the same core: on the 2-vCPU VM of bench/tween.md, vCPU 0 runs every loop here 1.4–1.9×
-  // slower than vCPU 1, and an unpinned process lands on either and may move mid-run.
-  const cpu = process.env.BENCH_CPU ?? String(availableParallelism() - 1);
+  // BENCH_CPU=n pins the run to CPU n (Linux `taskset`): every contender on one core, for
+  // diagnosis (on the 2-vCPU VM of bench/tween.md one vCPU at times runs every loop here
+  // 1.4–1.9× slower than the other). Not the default: pinned, V8's background threads
+  // (concurrent sweeping after each full GC, compilation) share the timed thread's CPU.
+  const cpu = process.env.BENCH_CPU;
   const pinned =
-    process.platform === 'linux' && spawnSync('taskset', ['-c', cpu, 'true']).status === 0;
-  const run = pinned
-    ? spawnSync('taskset', ['-c', cpu, process.execPath, ...args], {
-        stdio: 'inherit',
-        env: { ...process.env, BENCH_PINNED: cpu },
-      })
-    : spawnSync(process.execPath, args, { stdio: 'inherit' });
+    cpu !== undefined &&
+    process.platform === 'linux' &&
+    spawnSync('taskset', ['-c', cpu, 'true']).status === 0;
+  const run =
+    pinned && cpu !== undefined
+      ? spawnSync('taskset', ['-c', cpu, process.execPath, ...args], {
+          stdio: 'inherit',
+          env: { ...process.env, BENCH_PINNED: cpu },
+        })
+      : spawnSync(process.execPath, args, { stdio: 'inherit' });
   process.exit(run.status ?? 1);
 }
 
@@ -261,9 +264,39 @@ function warmRounds(n: number): number {
   return Math.max(5, Math.ceil(1e5 / n));
 }
 
-function measure(c: Contender, n: number): Result {
-  T0 = fakeNow + 10 * DURATION; // time only moves forwards, for every contender
+/** A contender with N live tweens between its setup and its teardown (see `measureAll`). */
+interface Live {
+  readonly c: Contender;
+  readonly n: number;
+  readonly Target: new () => { x: number };
+  readonly objects: { x: number }[];
+  /** heapUsed before its setup (after a full GC). */
+  readonly base: number;
+  /** Its tweens' start time and its current frame time. */
+  readonly t0: number;
+  t: number;
+  create: number;
+  best: number;
+}
+
+/** Every contender's clock only moves forwards: a new start is past every time used so far. */
+let latest = 0;
+function nextStart(): number {
+  latest = Math.max(latest, fakeNow) + 10 * DURATION;
+  T0 = latest;
   fakeNow = T0;
+  return T0;
+}
+
+function frame(live: Live): void {
+  live.t += DT;
+  if (live.t > latest) latest = live.t;
+  live.c.frame(live.t);
+}
+
+/** Setup (cold create + first frame) and warm-up of one contender. */
+function start(c: Contender, n: number): Live {
+  const t0 = nextStart();
   const Target = targetClass();
   const objects = makeObjects(n, Target);
   gc();
@@ -271,61 +304,54 @@ function measure(c: Contender, n: number): Result {
   const c0 = now();
   c.setup(objects);
   const create = ((now() - c0) * 1e6) / n;
-  let t = T0;
+  const live: Live = { c, n, Target, objects, base, t0, t: t0, create, best: Infinity };
   // Warm-up: 2·10^6 tween-frames (2000 frames at N = 10^3, where 30, and even 300, left the
   // hot loop of some contenders, casteljau's included, between a deopt and its
   // re-optimisation: the first N measured is the first time each contender runs). All the
   // frames of a run stay inside the 100 s of the tweens (6000 frames).
   const warmFrames = Math.max(30, Math.min(2000, Math.ceil(2e6 / n)));
-  for (let f = 0; f < warmFrames; f++) {
-    t += DT;
-    c.frame(t);
-  }
-  // Timing: rounds of frames; keep the best round.
-  const framesPerRound = Math.max(5, Math.min(600, Math.round(3e6 / n)));
-  let best = Number.POSITIVE_INFINITY;
-  for (let round = 0; round < 5; round++) {
-    const r0 = now();
-    for (let f = 0; f < framesPerRound; f++) {
-      t += DT;
-      c.frame(t);
-    }
-    best = Math.min(best, (now() - r0) / framesPerRound);
-  }
+  for (let f = 0; f < warmFrames; f++) frame(live);
+  return live;
+}
+
+/** One timed round of frames; keeps the contender's best. */
+function round(live: Live): void {
+  const frames = Math.max(5, Math.min(600, Math.round(3e6 / live.n)));
+  const r0 = now();
+  for (let f = 0; f < frames; f++) frame(live);
+  live.best = Math.min(live.best, (now() - r0) / frames);
+}
+
+/** Allocation, values, teardown, warm create and heap kept, for one contender. */
+function finish(live: Live): Result {
+  const { c, n } = live;
   // Allocation: heapUsed across frames after a full GC, and max(20, 2·10^5 / N) frames after it
   // (a full GC can throw away optimised code whose embedded objects died, and the frames until
   // it is re-optimised run unoptimised and box their numbers: that is the JIT, not the steady
   // state; 20 frames, 2·10^4 tween-frames at N = 10^3, were not always enough for it).
   gc();
   const settle = Math.max(20, Math.ceil(2e5 / n));
-  for (let f = 0; f < settle; f++) {
-    t += DT;
-    c.frame(t);
-  }
+  for (let f = 0; f < settle; f++) frame(live);
   const frames = Math.max(5, Math.min(200, Math.round(2e6 / n)));
   const h0 = process.memoryUsage().heapUsed;
-  for (let f = 0; f < frames; f++) {
-    t += DT;
-    c.frame(t);
-  }
+  for (let f = 0; f < frames; f++) frame(live);
   const h1 = process.memoryUsage().heapUsed;
   const perFrame = (h1 - h0) / frames;
   const bytes = h1 < h0 ? 'gc' : perFrame < 1 ? '0' : perFrame.toFixed(0);
   // Correctness: every object against the expected value at the last frame.
-  fakeNow = t;
-  const expected = 100 * ease((t - T0) / DURATION);
+  fakeNow = live.t;
+  const expected = 100 * ease((live.t - live.t0) / DURATION);
   let error = 0;
-  for (const o of objects) error = Math.max(error, Math.abs(o.x - expected));
+  for (const o of live.objects) error = Math.max(error, Math.abs(o.x - expected));
   c.teardown();
   // Create again, warm: fresh objects of the same class each round (no new hidden class for
   // the write sites), best of WARM_ROUNDS(n) (the first figure above is cold): at least 10^5
   // creations in all, so that at N = 10^3 the figure is not the JIT's tier-up (every contender
   // gets the same number of rounds).
   let warm = Number.POSITIVE_INFINITY;
-  for (let round = 0; round < warmRounds(n); round++) {
-    T0 = fakeNow + 10 * DURATION;
-    fakeNow = T0;
-    const fresh = makeObjects(n, Target);
+  for (let k = 0; k < warmRounds(n); k++) {
+    nextStart();
+    const fresh = makeObjects(n, live.Target);
     gc();
     const w0 = now();
     c.setup(fresh);
@@ -333,8 +359,32 @@ function measure(c: Contender, n: number): Result {
     c.teardown();
   }
   gc();
-  const kept = (process.memoryUsage().heapUsed - base) / 1e6;
-  return { ns: (best * 1e6) / n, bytes, create, warm, error, kept };
+  const kept = (process.memoryUsage().heapUsed - live.base) / 1e6;
+  return { ns: (live.best * 1e6) / n, bytes, create: live.create, warm, error, kept };
+}
+
+/**
+ * Every contender at one N: each is set up and warmed, then the timed rounds are interleaved
+ * (round 1 of every contender, then round 2, …), so that a change of machine speed during the
+ * run (another process's load; on the VM of bench/tween.md one vCPU at times runs every loop
+ * 1.4–1.9× slower) falls on every contender alike instead of on whichever was being timed;
+ * then each is finished, the last set up first (its heap baseline holds the others' tweens,
+ * which are still alive then; the heap an earlier one keeps is its reading minus what the
+ * later ones kept).
+ */
+function measureAll(contenders: Contender[], n: number): Result[] {
+  const lives = contenders.map((c) => start(c, n));
+  for (let r = 0; r < 5; r++) for (const live of lives) round(live);
+  const results: Result[] = [];
+  // What the later contenders still keep is in each earlier one's heap reading too.
+  let later = 0;
+  for (let k = lives.length - 1; k >= 0; k--) {
+    const result = finish(lives[k] as Live);
+    result.kept -= later;
+    later += result.kept;
+    results[k] = result;
+  }
+  return results;
 }
 
 /**
@@ -458,18 +508,19 @@ console.log(
   `node ${process.version}, ${new Date(performance.timeOrigin).toISOString()}, ${process.env.BENCH_PINNED === undefined ? 'not pinned' : `pinned to CPU ${process.env.BENCH_PINNED}`}`,
 );
 for (const n of [1_000, 10_000, 100_000]) {
-  const rows: [string, Result][] = [];
-  for (const c of contenders) {
-    if (c.name.startsWith('Motion') && n > 10_000 && process.env.BENCH_MOTION_1E5 !== '1') {
-      // Motion needs ~10 ms per 10^4 tweens per frame; at 10^5 it is run on request only.
-      rows.push([
-        c.name,
-        { ns: Number.NaN, bytes: '-', create: Number.NaN, warm: Number.NaN, error: 0, kept: 0 },
-      ]);
-      continue;
-    }
-    rows.push([c.name, measure(c, n)]);
-  }
+  // Motion needs ~10 ms per 10^4 tweens per frame; at 10^5 it is run on request only.
+  const skip = (c: Contender) =>
+    c.name.startsWith('Motion') && n > 10_000 && process.env.BENCH_MOTION_1E5 !== '1';
+  const measured = measureAll(
+    contenders.filter((c) => !skip(c)),
+    n,
+  );
+  const rows: [string, Result][] = contenders.map((c) => [
+    c.name,
+    skip(c)
+      ? { ns: Number.NaN, bytes: '-', create: Number.NaN, warm: Number.NaN, error: 0, kept: 0 }
+      : (measured.shift() as Result),
+  ]);
   const ours = rows.find(([name]) => name === 'casteljau')?.[1];
   const peers = rows.filter(([name]) => name !== 'casteljau' && !name.startsWith('floor'));
   const fastest = Math.min(...peers.map(([, r]) => r.ns).filter((x) => !Number.isNaN(x)));
