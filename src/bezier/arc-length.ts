@@ -153,30 +153,25 @@ function node(nd: number[], o: number): void {
     p4 = ps[4];
     p5 = ps[5];
   }
+  // Normalized, ŵₖ = wₖ/w₀ = (qₖ − Σ₀<ⱼ<ₖ ŵⱼŵₖ₋ⱼ)/2 with qₖ = pₖ/p₀: the recurrence needs 1/p₀,
+  // not √p₀, so it runs beside the square root; then cₖ = ŵₖ₋₁/k and 1/σ₁² = 1/p₀.
+  const ip = 1 / p0;
   const w0 = Math.sqrt(p0);
-  const r = 1 / w0;
-  const h = 0.5 * r;
-  const w1 = p1 * h;
-  const w2 = (p2 - w1 * w1) * h;
-  const w3 = (p3 - 2 * w1 * w2) * h;
-  const w4 = (p4 - 2 * w1 * w3 - w2 * w2) * h;
-  const w5 = (p5 - 2 * (w1 * w4 + w2 * w3)) * h;
+  const v1 = 0.5 * p1 * ip;
+  const v2 = 0.5 * (p2 * ip - v1 * v1);
+  const v3 = 0.5 * p3 * ip - v1 * v2;
+  const v4 = 0.5 * (p4 * ip - v2 * v2) - v1 * v3;
+  const v5 = 0.5 * p5 * ip - (v1 * v4 + v2 * v3);
+  const r = ip * w0;
   nd[o + 1] = w0;
-  nd[o + 2] = w1;
-  nd[o + 3] = w2;
-  nd[o + 4] = w3;
-  nd[o + 5] = w4;
-  nd[o + 6] = w5;
-  const c2 = 0.5 * w1 * r;
-  const c3 = w2 * r * THIRD;
-  const c4 = 0.25 * w3 * r;
-  const c5 = 0.2 * w4 * r;
-  const c22 = c2 * c2;
-  const r2 = r * r;
+  nd[o + 2] = w0 * v1;
+  nd[o + 3] = w0 * v2;
+  nd[o + 4] = w0 * v3;
+  nd[o + 5] = w0 * v4;
+  nd[o + 6] = w0 * v5;
   nd[o + 7] = r;
   if (rootCount < 0) {
     // The coefficient bound's data, where the zeros of P are not known (see `cauchyReaches`).
-    const ip = r * r;
     nd[o + 12] = Math.abs(p1) * ip;
     nd[o + 13] = Math.abs(p2) * ip;
     nd[o + 14] = Math.abs(p3) * ip;
@@ -184,10 +179,15 @@ function node(nd: number[], o: number): void {
     nd[o + 16] = Math.abs(p5) * ip;
     nd[o + 17] = powDeg === 2 ? 0 : ps[6] * ip;
   }
-  nd[o + 8] = -c2 * r2;
-  nd[o + 9] = (2 * c22 - c3) * r2 * r;
-  nd[o + 10] = (5 * c2 * c3 - c4 - 5 * c22 * c2) * r2 * r2;
-  nd[o + 11] = (6 * c2 * c4 + 3 * c3 * c3 + 14 * c22 * c22 - c5 - 21 * c22 * c3) * r2 * r2 * r;
+  const c2 = 0.5 * v1;
+  const c3 = v2 * THIRD;
+  const c4 = 0.25 * v3;
+  const c5 = 0.2 * v4;
+  const c22 = c2 * c2;
+  nd[o + 8] = -c2 * ip;
+  nd[o + 9] = (2 * c22 - c3) * ip * r;
+  nd[o + 10] = (5 * c2 * c3 - c4 - 5 * c22 * c2) * ip * ip;
+  nd[o + 11] = (6 * c2 * c4 + 3 * c3 * c3 + 14 * c22 * c22 - c5 - 21 * c22 * c3) * ip * ip * r;
 }
 
 /** p₀…p₅ and Σₖ₌₆ |pₖ| of the Taylor series of P at t, for a hodograph of degree ≠ 2. */
