@@ -258,16 +258,23 @@ function hermiteLength(nd: number[], a: number, b: number): number {
 
 /**
  * The two-point Hermite τ(u) of degree 11 that inverts s(t) on the interval between nodes a and
- * b, in normalized units u = (s − s_a)/W, τ = (t − t_a)/dt: τ and its first five derivatives
+ * b, of length W = r.ds, in normalized units u = (s − s_a)/W, τ = (t − t_a)/dt: τ and its first five derivatives
  * match the inverse's at both ends (the node's bₖ scaled by Wᵏ/dt). Written
  * τ = Tₐ(u) + u⁶·r(u − 1), Tₐ = Σₖ₌₁⁵ aₖuᵏ the Taylor polynomial at 0 and r of degree 5 found from
  * the Taylor coefficients at 1 by a triangular solve against (1 + x)⁶; stored as a₁…a₅, r₀…r₅
  * (`inverseAt` evaluates the two parts as independent Horner chains). Its error is O(W¹²) and
  * peaks at u = ½.
  */
-function hermiteInverse(nd: number[], a: number, b: number, out: number[], p: number): void {
-  // W from the row's 1/W (a double argument would be boxed: this call is not inlined).
-  const W = 1 / out[p - COEF + 1];
+function hermiteInverse(
+  r: Refiner,
+  nd: number[],
+  a: number,
+  b: number,
+  out: number[],
+  p: number,
+): void {
+  // W = r.ds, the row's length (a double argument would be boxed: this call is not inlined).
+  const W = r.ds;
   const s1 = W / (nd[b] - nd[a]);
   const s2 = s1 * W;
   const s3 = s2 * W;
@@ -554,10 +561,10 @@ function newtonRow(r: Refiner, a: number, b: number, flag: number): void {
 /** Appends the halves a–c and c–b (lengths A and B) of an interval, each with its inverse. */
 function appendHalves(r: Refiner, a: number, c: number, b: number, A: number, B: number): void {
   r.ds = A;
-  hermiteInverse(nodes, a, c, rows, row(r, a, c, 0));
+  hermiteInverse(r, nodes, a, c, rows, row(r, a, c, 0));
   r.n++;
   r.ds = B;
-  hermiteInverse(nodes, c, b, rows, row(r, c, b, 0));
+  hermiteInverse(r, nodes, c, b, rows, row(r, c, b, 0));
   r.n++;
 }
 
@@ -617,7 +624,7 @@ function refine(r: Refiner, a: number, b: number, depth: number): void {
       if (invErr <= invTol2) {
         r.top = mark;
         r.ds = A + B;
-        hermiteInverse(nd, a, b, rows, row(r, a, b, 0));
+        hermiteInverse(r, nd, a, b, rows, row(r, a, b, 0));
         r.n++;
         return;
       }
@@ -921,7 +928,7 @@ function gridInterval(r: Refiner, j: number): void {
   }
   r.ds = W;
   const p = row(r, a, b, 0);
-  hermiteInverse(nd, a, b, rows, p);
+  hermiteInverse(r, nd, a, b, rows, p);
   // The error E(u) = s(t(τ(u))) − s_a − u·W and its slope at u_c, in distance units.
   const u = A / W;
   const vdt = (nd[b] - nd[a]) * nd[c + 1];
