@@ -720,7 +720,7 @@ function gl4Halves(f: Flat, i: number, a: number, b: number): number {
  * Accuracy: along-path error |s(tAt(s)) − s| ≤ `accuracy` × length, relative (default 1e-8;
  * measured ≤ 3.3e-9 × length on the test cubics, 1.3e-10 on a 50-point road, ≤ 5.0e-9 on 10000
  * random 2D and 3D curves of degree 2–5 with near-cusps and collapsed handles, ≤ 5.1e-9 on 10000
- * random 2D cubics of the same families; scratch/arc4/sweeps.sh).
+ * random 2D cubics of the same families; see bench/bezier.md).
  * Cost: 2–16 intervals per cubic segment at the default (see bench/bezier.md);
  * `accuracy: 1e-6` builds fewer for tables rebuilt every frame.
  * Throws TypeError/RangeError for a bad curve, path or accuracy.
