@@ -316,13 +316,13 @@ function start(c: Contender, n: number): Live {
 
 /** One timed round of frames; keeps the contender's best. */
 function round(live: Live): void {
-  const frames = Math.max(5, Math.min(600, Math.round(3e6 / live.n)));
+  const frames = Math.max(5, Math.min(300, Math.round(1.5e6 / live.n)));
   const r0 = now();
   for (let f = 0; f < frames; f++) frame(live);
   live.best = Math.min(live.best, (now() - r0) / frames);
 }
 
-/** Allocation, values, teardown, warm create and heap kept, for one contender. */
+/** Allocation, values, teardown and heap kept, for one contender. */
 function finish(live: Live): Result {
   const { c, n } = live;
   // Allocation: heapUsed across frames after a full GC, and max(20, 2·10^5 / N) frames after it
@@ -344,23 +344,26 @@ function finish(live: Live): Result {
   let error = 0;
   for (const o of live.objects) error = Math.max(error, Math.abs(o.x - expected));
   c.teardown();
-  // Create again, warm: fresh objects of the same class each round (no new hidden class for
-  // the write sites), best of WARM_ROUNDS(n) (the first figure above is cold): at least 10^5
-  // creations in all, so that at N = 10^3 the figure is not the JIT's tier-up (every contender
-  // gets the same number of rounds).
-  let warm = Number.POSITIVE_INFINITY;
-  for (let k = 0; k < warmRounds(n); k++) {
-    nextStart();
-    const fresh = makeObjects(n, live.Target);
-    gc();
-    const w0 = now();
-    c.setup(fresh);
-    warm = Math.min(warm, ((now() - w0) * 1e6) / n);
-    c.teardown();
-  }
   gc();
   const kept = (process.memoryUsage().heapUsed - live.base) / 1e6;
-  return { ns: (live.best * 1e6) / n, bytes, create: live.create, warm, error, kept };
+  return { ns: (live.best * 1e6) / n, bytes, create: live.create, warm: Infinity, error, kept };
+}
+
+/**
+ * Create again, warm: fresh objects of the same class each round (no new hidden class for the
+ * write sites); the best round (the setup's figure is the cold one). At least 10^5 creations in
+ * all, so that at N = 10^3 the figure is not the JIT's tier-up; every contender gets the same
+ * rounds.
+ */
+function warmCreate(live: Live, result: Result): void {
+  const { c, n } = live;
+  nextStart();
+  const fresh = makeObjects(n, live.Target);
+  gc();
+  const w0 = now();
+  c.setup(fresh);
+  result.warm = Math.min(result.warm, ((now() - w0) * 1e6) / n);
+  c.teardown();
 }
 
 /**
@@ -370,11 +373,13 @@ function finish(live: Live): Result {
  * 1.4–1.9× slower) falls on every contender alike instead of on whichever was being timed;
  * then each is finished, the last set up first (its heap baseline holds the others' tweens,
  * which are still alive then; the heap an earlier one keeps is its reading minus what the
- * later ones kept).
+ * later ones kept); then the warm create rounds, interleaved in the same way.
  */
 function measureAll(contenders: Contender[], n: number): Result[] {
   const lives = contenders.map((c) => start(c, n));
-  for (let r = 0; r < 5; r++) for (const live of lives) round(live);
+  // 10 rounds of half the frames of the former 5: the same frames, twice the chances for each
+  // contender to be timed in a round the machine did not slow down.
+  for (let r = 0; r < 10; r++) for (const live of lives) round(live);
   const results: Result[] = [];
   // What the later contenders still keep is in each earlier one's heap reading too.
   let later = 0;
@@ -383,6 +388,10 @@ function measureAll(contenders: Contender[], n: number): Result[] {
     result.kept -= later;
     later += result.kept;
     results[k] = result;
+  }
+  // The warm creates interleaved too (round 1 of every contender, then round 2, …).
+  for (let k = 0; k < warmRounds(n); k++) {
+    lives.forEach((live, i) => warmCreate(live, results[i] as Result));
   }
   return results;
 }
