@@ -11,14 +11,12 @@
 // bundler does that to a user's build, and it made construction look 5–10× slower than it is
 // (cubicBezier's chromium mode: ≈ 900 ns through tsx, ≈ 130 ns as built).
 //
-// Each process is pinned to one CPU with taskset where there is one (BENCH_CPU, default the
-// last), so that every contender of a table runs on the same core: on this 2-vCPU VM one vCPU
-// runs the same loops 1.4–1.9× slower than the other (its host core is shared), and an
-// unpinned process lands on either and may move between them mid-run, between contenders.
-// BENCH_CPU=none runs unpinned.
+// BENCH_CPU=n pins each process to CPU n with taskset (where there is one): on this 2-vCPU VM
+// one vCPU at times runs the same loops 1.4–1.9× slower than the other, and which one changes
+// over time. It is not the default: pinned, V8's compiler and GC threads share the timed CPU.
+// The benches interleave their contenders' rounds instead, so a slow spell falls on all alike.
 import { spawnSync } from 'node:child_process';
 import { readdirSync, rmSync } from 'node:fs';
-import { availableParallelism } from 'node:os';
 import { fileURLToPath } from 'node:url';
 import { build } from 'esbuild';
 
@@ -28,9 +26,9 @@ const files = readdirSync(dir)
   .filter((f) => f.endsWith('.bench.ts'))
   .filter((f) => filters.length === 0 || filters.some((q) => f.includes(q)))
   .sort();
-const cpu = process.env.BENCH_CPU ?? String(availableParallelism() - 1);
+const cpu = process.env.BENCH_CPU;
 const pinned =
-  cpu !== 'none' &&
+  cpu !== undefined &&
   process.platform === 'linux' &&
   spawnSync('taskset', ['-c', cpu, 'true']).status === 0;
 console.log(pinned ? `(pinned to CPU ${cpu})` : '(not pinned to a CPU)');
@@ -51,11 +49,10 @@ for (const file of files) {
   });
   try {
     const command = [process.execPath, '--expose-gc', outfile];
-    // BENCH_CPU is passed on, so that a bench that re-runs itself pins to the same CPU.
     const run = pinned
       ? spawnSync('taskset', ['-c', cpu, ...command], {
           stdio: 'inherit',
-          env: { ...process.env, BENCH_CPU: cpu, BENCH_PINNED: cpu },
+          env: { ...process.env, BENCH_PINNED: cpu },
         })
       : spawnSync(command[0], command.slice(1), { stdio: 'inherit' });
     if (run.status !== 0) failed++;
