@@ -704,7 +704,8 @@ function gl4Halves(f: Flat, i: number, a: number, b: number): number {
  * accepted when, at a new node where the inverse puts the middle distance, (1) the halves'
  * lengths add up to the whole (within 64× of `accuracy`/2 relative: the halves are about 4096×
  * better) and (2) the middle distance is within `accuracy`/2 × (segment length) of half the
- * whole (the inverse's error peaks there), and (3) no complex zero of |B′|² comes near the
+ * whole (the inverse's error peaks near there; the error's slope there, `midSlope`, bounds how
+ * far the peak can rise above it), and (3) no complex zero of |B′|² comes near the
  * interval (beyond it the series diverge; near it the error need not peak at the middle): on a
  * 2D curve of degree ≤ 3 the zeros are found once per segment in closed form and must keep
  * 1.75·dt from the interval (`reaches`), elsewhere a coefficient bound must rule out any within
