@@ -234,63 +234,77 @@ function halley(T: readonly number[], o: number, w: number, u: number): number {
 const REJECT = 4;
 
 /**
- * y for every input that the one-step path of `exactEasing` does not answer, from the curve's
- * control values k and its table T:
+ * y for every input that the one-step path of `exactEasing` does not answer (x in IO[0], and y
+ * written there: see IO), from the curve's control values k and its table T:
  * - at the ends and outside [0, 1], the end-tangent lines (NaN for NaN);
  * - inside, near a flat end, two Halley steps in the end's own frame (`flatEndValue`);
  * - inside, a second Halley step when the first was not accepted;
  * - else the flat-inflection solve, or the safeguarded solve from the nearer end.
  *
  * One function on purpose, and it must stay above V8's inlining limit of 460 bytes of bytecode
- * (it is 602): inlined into the easing closure it would take most of V8's cumulative budget
+ * (it is 716): inlined into the easing closure it would take most of V8's cumulative budget
  * (920 bytes) after a burst of such inputs (a tween sampling 0 and 1), and the closure's own
  * helpers (`bernstein`) would then be left as real calls everywhere, ≈ 2× slower per call.
  * `test/easing/inline-budget.test.ts` checks both.
  */
-function rest(k: readonly number[], T: readonly number[], x: number): number {
+function rest(k: readonly number[], T: readonly number[]): void {
+  const x = IO[0] as number;
   const x1 = k[0] as number;
   const y1 = k[1] as number;
   const x2 = k[2] as number;
   const y2 = k[3] as number;
+  let y = Number.NaN;
   if (!(x > 0 && x < 1)) {
     if (x <= 0) {
       const g = toFinite(gradient(x1, y1, x2, y2));
-      return x === 0 || g === 0 ? 0 : toFinite(0 + g * x);
-    }
-    if (x >= 1) {
+      y = x === 0 || g === 0 ? 0 : toFinite(0 + g * x);
+    } else if (x >= 1) {
       const g = toFinite(gradient(1 - x2, 1 - y2, 1 - x1, 1 - y1));
-      return x === 1 || g === 0 ? 1 : toFinite(1 + g * (x - 1));
+      y = x === 1 || g === 0 ? 1 : toFinite(1 + g * (x - 1));
+    } else {
+      y = x;
     }
-    return x;
+    IO[0] = y;
+    return;
   }
   let t = -1;
   if (x > TINY && x < 1 - TINY) {
     // Near a flat end the cells' guesses are poor or missing: the end's own series first.
-    const flat = flatEndValue(y1, y2, T, x);
-    if (!Number.isNaN(flat)) return flat;
-    const o = HEAD + STRIDE * ((x * CELLS) | 0);
-    const w = x - (T[o] as number);
-    let u = halley(T, o, w, guess(T, o, w));
-    if (u > 2) u = halley(T, o, w, u - REJECT);
-    t = (T[o + 9] as number) + u;
-    if (u < 2) return bernstein(y1, y2, t);
-    t -= REJECT;
+    y = flatEndValue(y1, y2, T, x);
+    if (Number.isNaN(y)) {
+      const o = HEAD + STRIDE * ((x * CELLS) | 0);
+      const w = x - (T[o] as number);
+      let u = halley(T, o, w, guess(T, o, w));
+      if (u > 2) u = halley(T, o, w, u - REJECT);
+      t = (T[o + 9] as number) + u;
+      if (u < 2) y = bernstein(y1, y2, t);
+      else t -= REJECT;
+    }
   }
-  // The step was not accepted (t is its result, or −1).
-  if (Math.abs(x - (T[9] as number)) <= (T[14] as number)) {
-    return toFinite(bernstein(y1, y2, (T[8] as number) + solveInflection(T, x)));
+  // No step was accepted (t is the last one's result, or −1).
+  if (Number.isNaN(y)) {
+    y = toFinite(
+      Math.abs(x - (T[9] as number)) <= (T[14] as number)
+        ? bernstein(y1, y2, (T[8] as number) + solveInflection(T, x))
+        : x <= 0.5
+          ? bernstein(y1, y2, solvePoly(T[0] as number, T[1] as number, T[2] as number, x, t))
+          : 1 -
+            bernstein(
+              1 - y2,
+              1 - y1,
+              solvePoly(T[5] as number, T[6] as number, T[7] as number, 1 - x, 1 - t),
+            ),
+    );
   }
-  return toFinite(
-    x <= 0.5
-      ? bernstein(y1, y2, solvePoly(T[0] as number, T[1] as number, T[2] as number, x, t))
-      : 1 -
-          bernstein(
-            1 - y2,
-            1 - y1,
-            solvePoly(T[5] as number, T[6] as number, T[7] as number, 1 - x, 1 - t),
-          ),
-  );
+  IO[0] = y;
 }
+
+/**
+ * `rest`'s argument x and its result y, passed through memory: V8 never inlines `rest`, and a
+ * double passed to or returned from a call it does not inline travels boxed, in a fresh 16-byte
+ * heap number each way (a tween's first frames on ease-out allocated 32 B a call that way).
+ */
+const IO = /*#__PURE__*/ new Float64Array(1);
 
 /**
  * The default easing of a curve that is not the identity. The closure holds only the common
@@ -319,9 +333,9 @@ function exactEasing(k: readonly number[]): EasingFunction {
       if (accepted(step, t)) return bernstein(y1, y2, t);
     }
     if (T === PENDING && x > 0 && x < 1) table_ = table(k);
-    // The unary plus types the call's result as a double, so that an inlined copy of this
-    // closure does not box the common case's result to merge it with this one.
-    return +rest(k, table_, x);
+    IO[0] = x;
+    rest(k, table_);
+    return IO[0] as number;
   };
 }
 
