@@ -82,6 +82,15 @@ export function withDerivative<F extends EasingFunction>(easing: F, derivative: 
   return easing;
 }
 
+/**
+ * The derivative an easing's own factory registered (`registerEasing`), if any; unlike
+ * `registeredDerivative`, never one attached later with `withDerivative`. Among cubic-beziers
+ * only Chromium mode registers one, so this tells the two solvers apart.
+ */
+export function factoryDerivative(easing: EasingFunction): EasingFunction | undefined {
+  return (easing as EasingFunction & Registered)[DERIVATIVE];
+}
+
 /** The registered exact derivative of an easing, if any. */
 export function registeredDerivative(easing: EasingFunction): EasingFunction | undefined {
   return foreignDerivatives.get(easing) ?? (easing as EasingFunction & Registered)[DERIVATIVE];

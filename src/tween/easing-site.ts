@@ -22,7 +22,7 @@
  * Chromium's solver are literals of their own), any other function by identity. A wrong guess
  * costs speed, never a value: every site calls `easing(x, false)`.
  */
-import { describeEasing, registeredDerivative } from '../easing/registry';
+import { describeEasing, factoryDerivative } from '../easing/registry';
 import type { EasingFunction } from '../easing/types';
 
 /** How many easing call sites the sampling loop has (`Scheduler._ease`). */
@@ -41,11 +41,12 @@ function family(easing: EasingFunction): string | undefined {
   if (d.type === 'keyword') {
     if (d.name === 'linear') return 'linear';
     if (d.name === 'step-start' || d.name === 'step-end') return 'steps';
-  } else if (d.x1 === d.y1 && d.x2 === d.y2 && registeredDerivative(easing) === undefined) {
+  } else if (d.x1 === d.y1 && d.x2 === d.y2 && factoryDerivative(easing) === undefined) {
     return 'identity';
   }
-  // A cubic-bezier: Chromium's solver is the one registered with its derivative.
-  return registeredDerivative(easing) === undefined ? 'cubic-bezier' : 'cubic-bezier-chromium';
+  // A cubic-bezier: Chromium's solver is the one its factory registered with a derivative (a
+  // derivative attached later, as `easingDerivative` does for velocity, does not count).
+  return factoryDerivative(easing) === undefined ? 'cubic-bezier' : 'cubic-bezier-chromium';
 }
 
 /** The call site (0 ≤ site < EASING_SITES) that calls `easing` in the sampling loop. */

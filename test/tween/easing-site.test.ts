@@ -5,6 +5,7 @@ import {
   easeIn,
   easeInOut,
   easeOut,
+  easingDerivative,
   linear,
   parseEasing,
   piecewiseLinear,
@@ -67,6 +68,19 @@ describe('easingSite', () => {
     const user = (x: number) => x * x;
     expect(easingSite(user)).toBe(EASING_SITES - 1);
     expect(easingSite(user)).toBe(easingSite(user));
+  });
+
+  it('keeps a cubic-bezier on its family site after its velocity derivative is attached', () => {
+    // easingDerivative (which retarget uses) attaches the exact slope to a default-mode
+    // cubic-bezier with withDerivative; that must not make it look like Chromium mode's solver.
+    const f = cubicBezier(0.2, 0.6, 0.35, 1);
+    const expected = easingSite(cubicBezier(0.3, 0.1, 0.3, 1));
+    easingDerivative(f);
+    expect(easingSite(f)).toBe(expected);
+    const g = cubicBezier(0.2, 0.6, 0.35, 1, { compat: 'chromium' });
+    easingDerivative(g);
+    expect(easingSite(g)).toBe(easingSite(cubicBezier(0.3, 0.1, 0.3, 1, { compat: 'chromium' })));
+    expect(easingSite(g)).not.toBe(expected);
   });
 
   it('samples every tween with its own easing whatever site it is called from', () => {
