@@ -284,23 +284,16 @@ const chosen = contenders.filter(
   (c, i) => !ONLY || i === 0 || ONLY.some((prefix) => c.name.startsWith(prefix)),
 );
 /**
- * Round by round: every contender runs round r before any runs round r + 1 (in an order that
- * rotates each round), so that a spell of interference from the shared machine's other jobs
- * lands on all of them alike instead of on whichever contender's rounds it coincided with.
- * SEQUENTIAL=1 runs each contender's rounds back to back instead (the layout before 13 Dec).
+ * Each contender's rounds back to back, one contender after another. (Round by round across
+ * contenders was tried on 13 Dec, so that a slow spell of the shared machine would fall on all
+ * alike: it made the loops themselves slower, bezier-easing's (a) from 36–41 to 104 ns with
+ * GSAP's construction rounds in between, ours from 10–11 to 14–35 ns.)
  */
-const SEQUENTIAL = process.env.SEQUENTIAL === '1';
 const prepared: Prepared[] = [];
 for (const contender of chosen) {
   const p = prepare(contender);
   prepared.push(p);
-  if (SEQUENTIAL) for (let r = 0; r < ROUNDS; r++) round(p);
-}
-if (!SEQUENTIAL) {
-  for (let r = 0; r < ROUNDS; r++) {
-    for (let i = 0; i < prepared.length; i++)
-      round(prepared[(i + r) % prepared.length] as Prepared);
-  }
+  for (let r = 0; r < ROUNDS; r++) round(p);
 }
 if (Number.isNaN(sink)) console.log('(sink NaN)');
 for (const p of prepared) {
