@@ -289,14 +289,10 @@ const chosen = contenders.filter(
  * alike: it made the loops themselves slower, bezier-easing's (a) from 36–41 to 104 ns with
  * GSAP's construction rounds in between, ours from 10–11 to 14–35 ns.)
  */
-const prepared: Prepared[] = [];
 for (const contender of chosen) {
+  // Nothing of one contender outlives its rounds (its curves would weigh on the next one's GC).
   const p = prepare(contender);
-  prepared.push(p);
   for (let r = 0; r < ROUNDS; r++) round(p);
-}
-if (Number.isNaN(sink)) console.log('(sink NaN)');
-for (const p of prepared) {
   rows.push({
     name: p.name,
     hot: median(p.tHot),
@@ -307,6 +303,7 @@ for (const p of prepared) {
     errMany: p.errMany,
   });
 }
+if (Number.isNaN(sink)) console.log('(sink NaN)');
 
 const base = rows[0] as Row;
 const f1 = (v: number): string => (v >= 100 ? v.toFixed(0) : v.toFixed(1));
