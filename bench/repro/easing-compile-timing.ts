@@ -1,10 +1,13 @@
 /**
- * Reproduction for bench/easing.md: one timed loop over one cubic-bezier easing settles at
- * ≈ 15 ns or ≈ 10 ns a call depending only on whether the easing was called from another loop
- * before the timed loop was compiled.
+ * Reproduction for bench/easing.md: one timed loop over one cubic-bezier easing, which settles
+ * at ≈ 10 ns or ≈ 15 ns a call from one process to the next. Session 3 read it as compile
+ * timing (PRECALL=1 calls the easing from another loop first); session 4 found the same machine
+ * code in both cases and the speed following the vCPU (`taskset -c 0` against `-c 1`, which of
+ * the two is slow changing over time), so it now reproduces the machine's spells, not a
+ * property of the code.
  *
  *   npx esbuild bench/repro/easing-compile-timing.ts --bundle --platform=node --format=esm \
- *     --outfile=/tmp/repro.mjs && node /tmp/repro.mjs && PRECALL=1 node /tmp/repro.mjs
+ *     --outfile=/tmp/repro.mjs && taskset -c 0 node /tmp/repro.mjs && taskset -c 1 node /tmp/repro.mjs
  */
 import { cubicBezier } from '../../src/easing/cubic-bezier';
 
