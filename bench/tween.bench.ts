@@ -391,7 +391,7 @@ function measureAll(contenders: Contender[], n: number): Result[] {
   }
   // The warm creates interleaved too (round 1 of every contender, then round 2, …).
   for (let k = 0; k < warmRounds(n); k++) {
-    lives.forEach((live, i) => warmCreate(live, results[i] as Result));
+    for (let i = 0; i < lives.length; i++) warmCreate(lives[i] as Live, results[i] as Result);
   }
   return results;
 }
