@@ -69,6 +69,8 @@ const CASES: Record<string, () => EasingInput[]> = {
   'two cubic-beziers': () => [cubicBezier(0.3, 0.1, 0.3, 1), cubicBezier(0.4, 0, 0.2, 1)],
   'cubic-bezier + steps + function': () => [cubicBezier(0.3, 0.1, 0.3, 1), steps(5), quad],
   'the CSS keywords mixed': () => [linear, ease, easeIn, easeOut, easeInOut],
+  // At 10^5 the frames sample progress ≈ 0.03: ease-out's flat start, its out-of-line path.
+  'ease-out alone': () => [easeOut],
   'parseEasing strings mixed': () => [
     'ease-out',
     'cubic-bezier(0.1, 0.7, 1, 0.1)',
