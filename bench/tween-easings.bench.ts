@@ -30,33 +30,9 @@ import {
   steps,
 } from '../src/easing/index';
 import { Scheduler } from '../src/tween/index';
+import { rerunWithFlags } from './rerun';
 
-if (!process.execArgv.some((a) => a.startsWith('--max-semi-space-size'))) {
-  const args = [
-    ...process.execArgv.filter((a) => a !== '--expose-gc'),
-    '--expose-gc',
-    '--min-semi-space-size=64',
-    '--max-semi-space-size=256',
-    ...process.argv.slice(1),
-  ];
-  // BENCH_CPU=n pins the run to CPU n (Linux `taskset`): every contender on one core, for
-  // diagnosis (on the 2-vCPU VM of bench/tween.md one vCPU at times runs every loop here
-  // 1.4–1.9× slower than the other). Not the default: pinned, V8's background threads
-  // (concurrent sweeping after each full GC, compilation) share the timed thread's CPU.
-  const cpu = process.env.BENCH_CPU;
-  const pinned =
-    cpu !== undefined &&
-    process.platform === 'linux' &&
-    spawnSync('taskset', ['-c', cpu, 'true']).status === 0;
-  const run =
-    pinned && cpu !== undefined
-      ? spawnSync('taskset', ['-c', cpu, process.execPath, ...args], {
-          stdio: 'inherit',
-          env: { ...process.env, BENCH_PINNED: cpu },
-        })
-      : spawnSync(process.execPath, args, { stdio: 'inherit' });
-  process.exit(run.status ?? 1);
-}
+rerunWithFlags(['--expose-gc', '--min-semi-space-size=64', '--max-semi-space-size=256']);
 
 type Ease = (x: number, before?: boolean) => number;
 type EasingInput = Ease | string;
