@@ -540,9 +540,9 @@ function solveInflection(T: readonly number[], x: number): number {
  * t(x). A call takes its cell's guess and one Halley step on the node's Taylor form, accepted
  * when the step is ≤ 2^-20·t(1 − t) (else a second step). Within 3/32 of a flat end (x1 = 0 or
  * x2 = 1) the solve runs in the end's own frame from its √x series. Otherwise (a rejected step,
- * a flat interior inflection, the last 2^-20 at either end) a safeguarded Halley iteration that keeps a
- * bracket, stops on the step in t (never on a residual in x), runs on the mirrored curve above
- * x = 1/2, starts from the dominant-term balance near the ends, and uses a double-double
+ * a flat interior inflection, the last 2^-20 at either end) a safeguarded Halley iteration that
+ * keeps a bracket, stops on the step in t (never on a residual in x), runs on the mirrored curve
+ * above x = 1/2, starts from the dominant-term balance near the ends, and uses a double-double
  * residual around a flat inflection. y(t) is evaluated in Bernstein form. Contract, measured
  * against a correctly rounded reference (test/easing/cubic-bezier.test.ts): max |error in y|
  * ≤ 1e-14 for uniform x (measured 4.8e-15 over 10^6 pairs), ≤ 1e-12 within 2^-12 of the ends
