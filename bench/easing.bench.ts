@@ -23,6 +23,14 @@ import { cubicBezier as popmotionCubicBezier } from 'popmotion';
 import { cubicBezier, unregisteredCubicBezier } from '../src/easing/cubic-bezier';
 import { parseEasing } from '../src/easing/parse';
 import { referenceCubicBezier } from '../test/support/reference-bezier';
+import { rerunWithFlags } from './rerun';
+
+// Each round starts with a full GC (`gc()`), so that one question's garbage does not land in the
+// next. V8 sweeps the freed pages after it on a background thread, and process CPU time (what
+// the rounds are timed by) charged that sweep to the loop timed next: the hot curve, ≈ 2 ms of
+// sweeping over its 10^6 calls, +2–4 ns a call for every contender (ours 13–18 ns instead of
+// 10.7). With --no-concurrent-sweeping the sweep is done inside the untimed gc() call.
+rerunWithFlags(['--expose-gc', '--no-concurrent-sweeping']);
 
 gsap.registerPlugin(CustomEase);
 
@@ -310,7 +318,7 @@ const f1 = (v: number): string => (v >= 100 ? v.toFixed(0) : v.toFixed(1));
 const fe = (v: number): string => (v === 0 ? '0' : v.toExponential(1));
 const fr = (v: number, b: number): string => (v / b).toFixed(2);
 console.log(
-  `node ${process.version}, ${ROUNDS} rounds, median ns per call, ${process.env.BENCH_PINNED === undefined ? 'not pinned' : `pinned to CPU ${process.env.BENCH_PINNED}`}`,
+  `node ${process.version} ${process.execArgv.join(' ')}, ${ROUNDS} rounds, median ns per call, ${process.env.BENCH_PINNED === undefined ? 'not pinned' : `pinned to CPU ${process.env.BENCH_PINNED}`}`,
 );
 console.log(
   '| contender | (a) hot curve ns | ratio | (b) 1000 curves ns | ratio | (c) construct ns | ratio | (c′) construct + 1st call ns | ratio | max err (a) | max err (b) |',
