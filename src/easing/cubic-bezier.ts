@@ -4,7 +4,7 @@
  */
 import { assertFinite, assertInRange, rangeError, typeError } from '../internal/assert';
 import { chromiumCubicBezier, gradient, toFinite } from './cubic-bezier-chromium';
-import { registerEasing } from './registry';
+import { CubicBezierDescription, registerEasing } from './registry';
 import type { CompatOptions, EasingFunction } from './types';
 
 const MAX = Number.MAX_VALUE;
@@ -79,11 +79,11 @@ function head(x1: number, y1: number, x2: number, y2: number): number[] {
 /** The exact coefficients of the last curve `head` saw, when it has a flat inflection. */
 let DD: number[][] | undefined;
 
-/** The table T of cubic-bezier(x1, y1, x2, y2), k = [x1, y1, x2, y2] (layout above). */
-function table(k: readonly number[]): number[] {
-  const y1 = k[1] as number;
-  const y2 = k[3] as number;
-  const T = head(k[0] as number, y1, k[2] as number, y2);
+/** The table T of cubic-bezier(x1, y1, x2, y2), from its control values k (layout above). */
+function table(k: CubicBezierDescription): number[] {
+  const y1 = k.y1;
+  const y2 = k.y2;
+  const T = head(k.x1, y1, k.x2, y2);
   // Huge y values: every input takes the safeguarded solve, which clamps to the finite range.
   if (!(Math.abs(y1) <= 2 ** 1000 && Math.abs(y2) <= 2 ** 1000)) return T;
   const a = T[0] as number;
@@ -247,12 +247,9 @@ const REJECT = 4;
  * helpers (`bernstein`) would then be left as real calls everywhere, ≈ 2× slower per call.
  * `test/easing/inline-budget.test.ts` checks both.
  */
-function rest(k: readonly number[], T: readonly number[]): void {
+function rest(k: CubicBezierDescription, T: readonly number[]): void {
   const x = IO[0] as number;
-  const x1 = k[0] as number;
-  const y1 = k[1] as number;
-  const x2 = k[2] as number;
-  const y2 = k[3] as number;
+  const { x1, y1, x2, y2 } = k;
   let y = Number.NaN;
   if (!(x > 0 && x < 1)) {
     if (x <= 0) {
@@ -313,10 +310,10 @@ const IO = /*#__PURE__*/ new Float64Array(1);
  * Everything else goes to `rest`. Nothing is computed before the first call inside (0, 1),
  * which builds the table (until then T is PENDING, whose NaN fails the acceptance test).
  */
-function exactEasing(k: readonly number[]): EasingFunction {
+function exactEasing(k: CubicBezierDescription): EasingFunction {
   let table_ = PENDING;
-  const y1 = k[1] as number;
-  const y2 = k[3] as number;
+  const y1 = k.y1;
+  const y2 = k.y2;
   // This closure must stay small enough for an engine to inline it into the caller's loop
   // (V8: 460 bytes of bytecode), so it spells out HEAD = 15, STRIDE = 10, CELLS = 32 and
   // TINY = 2^-20 (a module constant costs a context load and a TDZ check each), and takes
@@ -584,8 +581,8 @@ export function cubicBezier(
   if (compat !== undefined && compat !== 'chromium') {
     rangeError(FN, 'options.compat', '"chromium" or undefined', compat);
   }
-  // The registry keeps the control values themselves; describeEasing makes the description.
-  const k = [x1, y1, x2, y2];
+  // The description is also what the easing reads its control values from.
+  const k = new CubicBezierDescription(x1, y1, x2, y2);
   if (compat) {
     const chromium = chromiumCubicBezier(x1, y1, x2, y2);
     return registerEasing(chromium.solve, k, chromium.slope);
@@ -605,7 +602,7 @@ export function unregisteredCubicBezier(
   x2: number,
   y2: number,
 ): EasingFunction {
-  return exactEasing([x1, y1, x2, y2]);
+  return exactEasing(new CubicBezierDescription(x1, y1, x2, y2));
 }
 
 // ------------------------------------------------------------------ the derivative

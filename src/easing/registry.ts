@@ -26,16 +26,39 @@ export type EasingDescription =
   | { readonly type: 'linear-function'; readonly points: readonly LinearPoint[] };
 
 /**
+ * The description of a `cubicBezier` easing, made by its factory, which is also where the easing
+ * reads its control values. A class, not an object or array literal: V8 counts how many of the
+ * objects one literal makes outlive a scavenge and, once most do (a tween runtime keeps its
+ * easings), makes all later ones directly in the old generation, where the curves that do die
+ * young then cost full collections. In `bench/easing.bench.ts` the `[x1, y1, x2, y2]` literal
+ * this replaces was moved there after a few thousand curves, and construction went from about 20
+ * to 120–290 ns a curve. Instances of a class carry no such allocation site.
+ */
+export class CubicBezierDescription {
+  readonly type = 'cubic-bezier';
+  // `declare`: no field definitions before the constructor's stores, which would first give
+  // each field `undefined` and so make V8 keep the numbers boxed.
+  declare readonly x1: number;
+  declare readonly y1: number;
+  declare readonly x2: number;
+  declare readonly y2: number;
+  constructor(x1: number, y1: number, x2: number, y2: number) {
+    this.x1 = x1;
+    this.y1 = y1;
+    this.x2 = x2;
+    this.y2 = y2;
+  }
+}
+
+/**
  * Where an easing built here keeps what it is, set once by its own factory on its own closure:
- * its description, or for a cubic-bezier just its control values [x1, y1, x2, y2] (the array
- * the easing itself captures: no object is made until `describeEasing` asks), and its exact
- * derivative when the factory knows one.
+ * its description, and its exact derivative when the factory knows one.
  */
 const DESCRIPTION = Symbol('casteljau.description');
 const DERIVATIVE = Symbol('casteljau.derivative');
 
 interface Registered {
-  [DESCRIPTION]?: EasingDescription | readonly number[];
+  [DESCRIPTION]?: EasingDescription;
   [DERIVATIVE]?: EasingFunction;
 }
 
@@ -53,7 +76,7 @@ const foreignDerivatives = new WeakMap<Function, EasingFunction>();
  */
 export function registerEasing<F extends EasingFunction>(
   easing: F,
-  description: EasingDescription | readonly number[] | undefined,
+  description: EasingDescription | undefined,
   derivative?: EasingFunction,
 ): F {
   const entry = easing as F & Registered;
@@ -67,11 +90,9 @@ export function registerEasing<F extends EasingFunction>(
  * `piecewiseLinear`, the keywords, `parseEasing`), or `undefined` for any other function.
  */
 export function describeEasing(easing: EasingFunction): EasingDescription | undefined {
-  const d = (easing as EasingFunction & Registered)[DESCRIPTION];
-  if (!Array.isArray(d)) return d as EasingDescription | undefined;
-  const [x1, y1, x2, y2] = d as [number, number, number, number];
-  return { type: 'cubic-bezier', x1, y1, x2, y2 };
+  return (easing as EasingFunction & Registered)[DESCRIPTION];
 }
+
 /**
  * Attaches an exact derivative dy/dx to an easing, so `easingDerivative` (and the tween
  * runtime's velocity-preserving retarget) use it instead of a finite difference. Returns the
