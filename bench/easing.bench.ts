@@ -293,9 +293,10 @@ const chosen = contenders.filter(
 );
 /**
  * Each contender's rounds back to back, one contender after another. (Round by round across
- * contenders was tried on 13 Dec, so that a slow spell of the shared machine would fall on all
- * alike: it made the loops themselves slower, bezier-easing's (a) from 36–41 to 104 ns with
- * GSAP's construction rounds in between, ours from 10–11 to 14–35 ns.)
+ * contenders was tried twice on 13 Dec, so that a slow spell of the shared machine would fall on
+ * all alike. Before the sweep fix above it made the loops slower, bezier-easing's (a) 104 ns
+ * with GSAP's construction rounds in between; after it, GSAP's construction read 146–178 µs
+ * instead of 34, and a slow spell still moved the ratios, as it slows ours more than the peers'.)
  */
 for (const contender of chosen) {
   // Nothing of one contender outlives its rounds (its curves would weigh on the next one's GC).
