@@ -36,8 +36,8 @@ export type EasingDescription =
  */
 export class CubicBezierDescription {
   readonly type = 'cubic-bezier';
-  // `declare`: no field definitions before the constructor's stores, which would first give
-  // each field `undefined` and so make V8 keep the numbers boxed.
+  // `declare`: no class-field definitions, which would store `undefined` in each field before
+  // the constructor's numbers and so widen the field's representation.
   declare readonly x1: number;
   declare readonly y1: number;
   declare readonly x2: number;
@@ -90,7 +90,10 @@ export function registerEasing<F extends EasingFunction>(
  * `piecewiseLinear`, the keywords, `parseEasing`), or `undefined` for any other function.
  */
 export function describeEasing(easing: EasingFunction): EasingDescription | undefined {
-  return (easing as EasingFunction & Registered)[DESCRIPTION];
+  const d = (easing as EasingFunction & Registered)[DESCRIPTION];
+  if (!(d instanceof CubicBezierDescription)) return d;
+  // A copy: the easing itself reads its control values from d.
+  return { type: 'cubic-bezier', x1: d.x1, y1: d.y1, x2: d.x2, y2: d.y2 };
 }
 
 /**

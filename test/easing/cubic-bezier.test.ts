@@ -438,6 +438,17 @@ describe('cubicBezier: registration and bad input', () => {
     });
   });
 
+  it('hands out a copy of its description: changing it changes neither the easing nor its CSS', () => {
+    const easing = cubicBezier(0.4, 2, 0.6, 0.5);
+    const below = easing(-0.5);
+    const copy = describeEasing(easing) as { x1: number; y1: number };
+    copy.x1 = 1;
+    copy.y1 = -3;
+    expect(easing(-0.5)).toBe(below);
+    expect(below).toBe(-0.5 * (2 / 0.4));
+    expect(describeEasing(easing)).toMatchObject({ x1: 0.4, y1: 2 });
+  });
+
   it.each([
     [[-0.1, 0, 1, 1], RangeError, /cubicBezier: x1 must be a number in \[0, 1\], got -0\.1/],
     [[0, 0, 1.5, 1], RangeError, /cubicBezier: x2 must be a number in \[0, 1\], got 1\.5/],
