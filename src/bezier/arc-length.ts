@@ -828,8 +828,10 @@ function pieceLength(f: Flat, i: number, a: number, b: number): number {
 /**
  * Reach of the intervals `gridSegment` lays out, wider than REACH: halving rarely lands an interval
  * at the limit of the reach test, but a grid would put every interval there, where the middle
- * check is least reliable (at 0.95 of the limit of a 1.5 reach, an interval's error peaked off
- * the middle at 1.25e-8·L).
+ * check is least reliable (before `gridInterval` bounded the peak's drift by the slope, a grid at
+ * 0.95 of a 1.5 reach let 1.25e-8·L through; with it, 1.5 sweeps as clean as 2). At 1.5 the
+ * intervals are wider but fail and get halved more often than they save tries, so 2 stays
+ * (bench/bezier.md, session 5).
  */
 const GRID_REACH = 2;
 const GRID_INV = 1 / GRID_REACH;
