@@ -83,7 +83,7 @@ function fillIn(stops: readonly RawStop[], end: number): LinearPoint[] {
  * point whose input is ≤ x (found as Chromium does, by upper bound of `100·x < input` on the
  * percent inputs), or 0, stepped back by one when it is the last point.
  */
-function segment(percent: Float64Array, x: number): number {
+function segment(percent: readonly number[], x: number): number {
   let lo = 0;
   let hi = percent.length;
   const px = 100 * x;
@@ -107,9 +107,11 @@ function build(
   compat: 'chromium' | undefined,
 ): EasingFunction {
   const chromium = compat === 'chromium';
-  const out = Float64Array.from(progress, (p) => p.output);
-  const fin = Float64Array.from(progress, (p) => p.input);
-  const pin = Float64Array.from(percent, (p) => p.input);
+  // Plain arrays (V8 keeps them as unboxed doubles): Float64Array.from with a map function
+  // takes the generic iterator path and an ArrayBuffer each, ≈ 60 % of a construction.
+  const out = progress.map((p) => p.output);
+  const fin = progress.map((p) => p.input);
+  const pin = percent.map((p) => p.input);
   /** Whether segment a has no width: its output is then point B's, its slope 0. */
   const flat = (a: number): boolean =>
     pin[a] === pin[a + 1] || (!chromium && fin[a] === fin[a + 1]);
