@@ -111,7 +111,8 @@ function loadSegment(f: Flat, i: number): void {
 }
 
 /**
- * Writes the build node at parameter t of the loaded segment into nd[o …]: t; the Taylor
+ * Completes the n build nodes in slots o₀, o₀ + NODE, … (each holds its parameter t in nd[o]).
+ * A build node at parameter t of the loaded segment is, in nd[o …]: t; the Taylor
  * coefficients wₖ = v⁽ᵏ⁾/k! of the speed v = |B′| = √P (P = |B′|², whose Taylor coefficients are
  * pₖ = Σ qᵢ·qₖ₋ᵢ with qᵢ those of B′), by the square-root recurrence
  *   w₀ = √p₀,  wₖ = (pₖ − Σ₀<ⱼ<ₖ wⱼwₖ₋ⱼ) / (2w₀);
@@ -120,74 +121,125 @@ function loadSegment(f: Flat, i: number): void {
  *   b₁ = 1/σ₁, b₂ = −c₂/σ₁², b₃ = (2c₂² − c₃)/σ₁³, b₄ = (5c₂c₃ − c₄ − 5c₂³)/σ₁⁴,
  *   b₅ = (6c₂c₄ + 3c₃² + 14c₂⁴ − c₅ − 21c₂²c₃)/σ₁⁵.
  * At a zero speed the b's are infinite; such nodes only bound intervals flagged for Newton.
+ * With `withLengths`, also lens[k − 1] = the Hermite length between nodes k − 1 and k
+ * (`hermiteLength`, from the data still in registers). One loop for a whole grid: a call per
+ * node (the body is too big for V8 to inline) and the hodograph reloaded for each cost the
+ * hairpin's build 5–10 % (25 nodes).
  */
-function node(nd: number[], o: number): void {
-  const t = nd[o];
-  let p0: number;
-  let p1: number;
-  let p2: number;
-  let p3: number;
-  let p4: number;
-  let p5 = 0;
+function buildNodes(nd: number[], o0: number, n: number, withLengths: boolean): void {
   const e = pow;
-  if (powDeg === 2) {
-    // Cubic: B′(t + h) = B′(t) + B″(t)·h + e₂h², so P is a quartic in h.
-    const x1 = e[3] + 2 * t * e[6];
-    const y1 = e[4] + 2 * t * e[7];
-    const z1 = e[5] + 2 * t * e[8];
-    const x0 = e[0] + t * (e[3] + t * e[6]);
-    const y0 = e[1] + t * (e[4] + t * e[7]);
-    const z0 = e[2] + t * (e[5] + t * e[8]);
-    p0 = x0 * x0 + y0 * y0 + z0 * z0;
-    p1 = 2 * (x0 * x1 + y0 * y1 + z0 * z1);
-    p2 = x1 * x1 + y1 * y1 + z1 * z1 + 2 * (x0 * e[6] + y0 * e[7] + z0 * e[8]);
-    p3 = 2 * (x1 * e[6] + y1 * e[7] + z1 * e[8]);
-    p4 = e[6] * e[6] + e[7] * e[7] + e[8] * e[8];
-  } else {
-    // Other degrees out of line, so that the cubic case stays small enough to inline.
-    seriesP(t);
-    p0 = ps[0];
-    p1 = ps[1];
-    p2 = ps[2];
-    p3 = ps[3];
-    p4 = ps[4];
-    p5 = ps[5];
+  const cubic = powDeg === 2;
+  // A cubic's hodograph, B′(t) = E + F·t + G·t² (read once, not per node).
+  const ex = e[0];
+  const ey = e[1];
+  const ez = e[2];
+  const fx = e[3];
+  const fy = e[4];
+  const fz = e[5];
+  const gx = e[6];
+  const gy = e[7];
+  const gz = e[8];
+  // The previous node's t and speed coefficients, for the Hermite length to the next.
+  let ta = 0;
+  let a0 = 0;
+  let a1 = 0;
+  let a2 = 0;
+  let a3 = 0;
+  let a4 = 0;
+  let a5 = 0;
+  for (let k = 0, o = o0; k < n; k++, o += NODE) {
+    const t = nd[o];
+    let p0: number;
+    let p1: number;
+    let p2: number;
+    let p3: number;
+    let p4: number;
+    let p5 = 0;
+    if (cubic) {
+      // Cubic: B′(t + h) = B′(t) + B″(t)·h + G·h², so P is a quartic in h.
+      const x1 = fx + 2 * t * gx;
+      const y1 = fy + 2 * t * gy;
+      const z1 = fz + 2 * t * gz;
+      const x0 = ex + t * (fx + t * gx);
+      const y0 = ey + t * (fy + t * gy);
+      const z0 = ez + t * (fz + t * gz);
+      p0 = x0 * x0 + y0 * y0 + z0 * z0;
+      p1 = 2 * (x0 * x1 + y0 * y1 + z0 * z1);
+      p2 = x1 * x1 + y1 * y1 + z1 * z1 + 2 * (x0 * gx + y0 * gy + z0 * gz);
+      p3 = 2 * (x1 * gx + y1 * gy + z1 * gz);
+      p4 = gx * gx + gy * gy + gz * gz;
+    } else {
+      // Other degrees out of line.
+      seriesP(t);
+      p0 = ps[0];
+      p1 = ps[1];
+      p2 = ps[2];
+      p3 = ps[3];
+      p4 = ps[4];
+      p5 = ps[5];
+    }
+    // Normalized, ŵₖ = wₖ/w₀ = (qₖ − Σ₀<ⱼ<ₖ ŵⱼŵₖ₋ⱼ)/2 with qₖ = pₖ/p₀: the recurrence needs 1/p₀,
+    // not √p₀, so it runs beside the square root; then cₖ = ŵₖ₋₁/k and 1/σ₁² = 1/p₀.
+    const ip = 1 / p0;
+    const w0 = Math.sqrt(p0);
+    const v1 = 0.5 * p1 * ip;
+    const v2 = 0.5 * (p2 * ip - v1 * v1);
+    const v3 = 0.5 * p3 * ip - v1 * v2;
+    const v4 = 0.5 * (p4 * ip - v2 * v2) - v1 * v3;
+    const v5 = 0.5 * p5 * ip - (v1 * v4 + v2 * v3);
+    const r = ip * w0;
+    const w1 = w0 * v1;
+    const w2 = w0 * v2;
+    const w3 = w0 * v3;
+    const w4 = w0 * v4;
+    const w5 = w0 * v5;
+    nd[o + 1] = w0;
+    nd[o + 2] = w1;
+    nd[o + 3] = w2;
+    nd[o + 4] = w3;
+    nd[o + 5] = w4;
+    nd[o + 6] = w5;
+    nd[o + 7] = r;
+    if (rootCount < 0) {
+      // The coefficient bound's data, where the zeros of P are not known (see `cauchyReaches`).
+      nd[o + 12] = Math.abs(p1) * ip;
+      nd[o + 13] = Math.abs(p2) * ip;
+      nd[o + 14] = Math.abs(p3) * ip;
+      nd[o + 15] = Math.abs(p4) * ip;
+      nd[o + 16] = Math.abs(p5) * ip;
+      nd[o + 17] = powDeg === 2 ? 0 : ps[6] * ip;
+    }
+    const c2 = 0.5 * v1;
+    const c3 = v2 * THIRD;
+    const c4 = 0.25 * v3;
+    const c5 = 0.2 * v4;
+    const c22 = c2 * c2;
+    nd[o + 8] = -c2 * ip;
+    nd[o + 9] = (2 * c22 - c3) * ip * r;
+    nd[o + 10] = (5 * c2 * c3 - c4 - 5 * c22 * c2) * ip * ip;
+    nd[o + 11] = (6 * c2 * c4 + 3 * c3 * c3 + 14 * c22 * c22 - c5 - 21 * c22 * c3) * ip * ip * r;
+    if (withLengths && k > 0) {
+      // `hermiteLength` between this node and the previous, from their data in registers.
+      const h = t - ta;
+      setLen(
+        k - 1,
+        h *
+          (A0 * (a0 + w0) +
+            h *
+              (A1 * (a1 - w1) +
+                h *
+                  (A2 * (a2 + w2) +
+                    h * (A3 * (a3 - w3) + h * (A4 * (a4 + w4) + h * A5 * (a5 - w5)))))),
+      );
+    }
+    ta = t;
+    a0 = w0;
+    a1 = w1;
+    a2 = w2;
+    a3 = w3;
+    a4 = w4;
+    a5 = w5;
   }
-  // Normalized, ŵₖ = wₖ/w₀ = (qₖ − Σ₀<ⱼ<ₖ ŵⱼŵₖ₋ⱼ)/2 with qₖ = pₖ/p₀: the recurrence needs 1/p₀,
-  // not √p₀, so it runs beside the square root; then cₖ = ŵₖ₋₁/k and 1/σ₁² = 1/p₀.
-  const ip = 1 / p0;
-  const w0 = Math.sqrt(p0);
-  const v1 = 0.5 * p1 * ip;
-  const v2 = 0.5 * (p2 * ip - v1 * v1);
-  const v3 = 0.5 * p3 * ip - v1 * v2;
-  const v4 = 0.5 * (p4 * ip - v2 * v2) - v1 * v3;
-  const v5 = 0.5 * p5 * ip - (v1 * v4 + v2 * v3);
-  const r = ip * w0;
-  nd[o + 1] = w0;
-  nd[o + 2] = w0 * v1;
-  nd[o + 3] = w0 * v2;
-  nd[o + 4] = w0 * v3;
-  nd[o + 5] = w0 * v4;
-  nd[o + 6] = w0 * v5;
-  nd[o + 7] = r;
-  if (rootCount < 0) {
-    // The coefficient bound's data, where the zeros of P are not known (see `cauchyReaches`).
-    nd[o + 12] = Math.abs(p1) * ip;
-    nd[o + 13] = Math.abs(p2) * ip;
-    nd[o + 14] = Math.abs(p3) * ip;
-    nd[o + 15] = Math.abs(p4) * ip;
-    nd[o + 16] = Math.abs(p5) * ip;
-    nd[o + 17] = powDeg === 2 ? 0 : ps[6] * ip;
-  }
-  const c2 = 0.5 * v1;
-  const c3 = v2 * THIRD;
-  const c4 = 0.25 * v3;
-  const c5 = 0.2 * v4;
-  const c22 = c2 * c2;
-  nd[o + 8] = -c2 * ip;
-  nd[o + 9] = (2 * c22 - c3) * ip * r;
-  nd[o + 10] = (5 * c2 * c3 - c4 - 5 * c22 * c2) * ip * ip;
-  nd[o + 11] = (6 * c2 * c4 + 3 * c3 * c3 + 14 * c22 * c22 - c5 - 21 * c22 * c3) * ip * ip * r;
 }
 
 /** p₀…p₅ and Σₖ₌₆ |pₖ| of the Taylor series of P at t, for a hodograph of degree ≠ 2. */
@@ -601,10 +653,10 @@ function refine(r: Refiner, a: number, b: number, depth: number): void {
       return;
     }
     nd[c] = tc;
-    node(nd, c);
+    buildNodes(nd, c, 1, false);
   } else {
     nd[c] = checkT(nd, a, b, W);
-    node(nd, c);
+    buildNodes(nd, c, 1, false);
     A = hermiteLength(nd, a, c);
     B = hermiteLength(nd, c, b);
     // The halves' sum is about 4096× more accurate than W: |A + B − W| measures W's error
@@ -756,10 +808,8 @@ export function arcLength<P extends Point>(
     let rough = 0;
     for (let k = 0; k + 1 < nb; k++) rough += gl4(f, i, brk[k], brk[k + 1]);
     const nd = nodeSpace(NODE * (nb + MAX_DEPTH + 2));
-    for (let k = 0; k < nb; k++) {
-      nd[NODE * k] = brk[k];
-      node(nd, NODE * k);
-    }
+    for (let k = 0; k < nb; k++) nd[NODE * k] = brk[k];
+    buildNodes(nd, 0, nb, false);
     for (let k = 0; k + 1 < nb; k++) setLen(k, pieceLength(f, i, NODE * k, NODE * k + NODE));
     r.invTol = 0.5 * accuracy * rough;
     r.top = NODE * nb;
@@ -858,16 +908,15 @@ function reachWidth(u: number, b: number): number {
  * that can pass, instead of halving down to them from [0, 1] one check (one node) at a time.
  * Called only when every zero keeps CLEAR from [0, 1], so each step is at least about
  * CLEAR/GRID_REACH. Grid node k sits in slot 2k and the check node of interval k, at its middle
- * parameter, in slot 2k + 1; all of them, and the Hermite lengths of the halves, come in one loop
- * before any test (independent work the processor overlaps with the grid's chain of steps).
+ * parameter, in slot 2k + 1. The grid's chain of steps comes first; then all the nodes and the
+ * Hermite lengths of the halves in one loop (`buildNodes`) before any test: independent work the
+ * processor overlaps.
  */
 function gridSegment(r: Refiner, accuracy: number): void {
   let nd = nodeSpace(NODE * (3 + MAX_DEPTH + 2));
   nd[0] = 0;
-  node(nd, 0);
   let t = 0;
   let k = 0;
-  let rough = 0;
   for (;;) {
     // The widest step d ≤ 1 that keeps every zero more than GRID_REACH·d away (`reachWidth`).
     let d = 1;
@@ -881,17 +930,14 @@ function gridSegment(r: Refiner, accuracy: number): void {
     nd = nodeSpace(a + NODE * (3 + MAX_DEPTH + 2));
     nd[a + 2 * NODE] = next;
     nd[a + NODE] = 0.5 * (t + next);
-    node(nd, a + 2 * NODE);
-    node(nd, a + NODE);
-    const A = hermiteLength(nd, a, a + NODE);
-    const B = hermiteLength(nd, a + NODE, a + 2 * NODE);
-    setLen(2 * k, A);
-    setLen(2 * k + 1, B);
-    rough += A + B;
     k++;
     if (next === 1) break;
     t = next;
   }
+  buildNodes(nd, 0, 2 * k + 1, true);
+  // The rough length in the grid intervals' order: A + B each.
+  let rough = 0;
+  for (let j = 0; j < k; j++) rough += lens[2 * j] + lens[2 * j + 1];
   r.invTol = 0.5 * accuracy * rough;
   r.top = NODE * (2 * k + 1);
   for (let j = 0; j < k; j++) gridInterval(r, j);
