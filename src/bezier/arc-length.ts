@@ -58,7 +58,7 @@ export interface ArcLengthOptions extends AccuracyOptions {}
 
 /**
  * A build node: t, the speed's Taylor coefficients w₀…w₅ at t, t(s)'s b₁…b₅, then |pₖ|/p₀ for
- * k = 1…5 and Σₖ₌₆|pₖ|/p₀ (P = |B′|²; see `reaches`).
+ * k = 1…5 and Σₖ₌₆|pₖ|/p₀ (P = |B′|²; see `cauchyReaches`).
  */
 const NODE = 18;
 
@@ -480,12 +480,11 @@ function loadRoots(dim: 2 | 3): void {
 }
 
 /**
- * Whether every zero of P is known and keeps more than REACH·dt from [ta, tb] (see `loadRoots`).
- * Then the speed and inverse series at both ends converge across the interval, and the Hermite
- * rules built from them behave as their O(dt¹²) error terms say.
+ * Whether every zero of P is known and keeps more than lim from [ta, tb] (see `loadRoots`). At
+ * lim = REACH·dt + ROOT_SLACK the speed and inverse series at both ends converge across the
+ * interval, and the Hermite rules built from them behave as their O(dt¹²) error terms say.
  */
-function reaches(ta: number, tb: number): boolean {
-  const lim = REACH * (tb - ta) + ROOT_SLACK;
+function keepsClear(ta: number, tb: number, lim: number): boolean {
   for (let j = 0; j < rootCount; j++) {
     const x = rootRe[j];
     const dx = x < ta ? ta - x : x > tb ? x - tb : 0;
@@ -506,7 +505,7 @@ const CAUCHY_MARGIN = 0.5;
  * Whether P = |B′|² has no zero (real or complex) within dt of the node at o, where its zeros are
  * not known (dt = t_b − t_a): true when Σₖ₌₁ |pₖ|dtᵏ < p₀ (then |P − p₀| < p₀ on that disc; the terms from k = 6
  * on are bounded by their sum times dt⁶, as dt ≤ 1). A Cauchy bound: it can understate the
- * distance to the nearest zero several times over (hence the exact `reaches` where it can).
+ * distance to the nearest zero several times over (hence the exact `keepsClear` where it can).
  */
 function cauchyReaches(nd: number[], o: number, a: number, b: number): boolean {
   // dt from the nodes a and b: a double argument would be boxed where this is not inlined.
@@ -635,13 +634,17 @@ function refine(r: Refiner, a: number, b: number, depth: number): void {
   if (!(W > 0)) return;
   const zeroA = nd[a + 1] * dt <= ZERO_SPEED * W;
   const zeroB = nd[b + 1] * dt <= ZERO_SPEED * W;
+  // Within ROOT_SLACK of a known zero of P `keepsClear` fails however short the interval: once it
+  // is shorter than the slack, it is treated as next to a zero speed (else its halving would
+  // double the intervals at each level down to MAX_DEPTH).
+  const stuck = REACH * dt <= ROOT_SLACK && rootCount > 0 && !keepsClear(ta, tb, ROOT_SLACK);
   // The check node's slot: the next free one.
   const mark = r.top;
   const c = mark;
   r.top += NODE;
   let A: number;
   let B: number;
-  if (zeroA || zeroB) {
+  if (zeroA || zeroB || stuck) {
     // Next to a zero speed the Taylor data blow up: lengths by Gauss–Legendre, Newton at query.
     const tc = 0.5 * (ta + tb);
     A = gl4(r.f, r.i, ta, tc);
@@ -665,7 +668,9 @@ function refine(r: Refiner, a: number, b: number, depth: number): void {
     // The check trusts the error to peak at the middle, as its O(W¹²) term says; where the
     // interval outruns the end nodes' Taylor data (a complex zero of P near) it need not: split.
     const reach =
-      rootCount >= 0 ? reaches(ta, tb) : cauchyReaches(nd, a, a, b) && cauchyReaches(nd, b, a, b);
+      rootCount >= 0
+        ? keepsClear(ta, tb, REACH * dt + ROOT_SLACK)
+        : cauchyReaches(nd, a, a, b) && cauchyReaches(nd, b, a, b);
     // |A − B| is twice the middle error E(½); its slope there bounds how far the peak can drift
     // above it (as in `gridInterval`, where E′ caught off-middle peaks), added where it matters.
     let invErr = reach ? Math.abs(A - B) : Number.POSITIVE_INFINITY;
@@ -760,7 +765,7 @@ function gl4Halves(f: Flat, i: number, a: number, b: number): number {
  * far the peak can rise above it), and (3) no complex zero of |B′|² comes near the
  * interval (beyond it the series diverge; near it the error need not peak at the middle): on a
  * 2D curve of degree ≤ 3 the zeros are found once per segment in closed form and must keep
- * 1.75·dt from the interval (`reaches`), elsewhere a coefficient bound must rule out any within
+ * 1.75·dt from the interval (`keepsClear`), elsewhere a coefficient bound must rule out any within
  * dt of either end (`cauchyReaches`, which passes less often, and then (2) allows half the
  * error); within 64× on (2), the two halves are accepted unchecked (halving divides the error
  * by about 4096).

@@ -236,6 +236,43 @@ describe('arcLength on random curves (default accuracy)', () => {
     }
   });
 
+  it('near-cusps within 1e-7 of a zero of |B′|² build a bounded table within 1e-8·L', () => {
+    // Nearly collapsed handles pointing nearly back (found by scratch/arc6/find6.ts, 8 of 955
+    // such curves): the zero of |B′|² lies within ROOT_SLACK of the speed's minimum, where the
+    // reach test failed at every depth and the halving doubled the intervals down to depth 30
+    // (the build ran out of memory and took the process down).
+    const cubics: Point2[][] = [
+      [
+        { x: -31.236, y: 8.342 },
+        { x: -31.235988862891528, y: 8.342017890679925 },
+        { x: -97.01, y: -45.158 },
+        { x: 28.596, y: 9.227 },
+      ],
+      [
+        { x: 29.197, y: -82.209 },
+        { x: -88.344, y: 5.407 },
+        { x: 54.52619493391296, y: 15.650026558691284 },
+        { x: 54.526, y: 15.65 },
+      ],
+      [
+        { x: 95.787, y: 95.099 },
+        { x: -75.969, y: -12.681 },
+        { x: 54.52700798787817, y: 28.398026463003184 },
+        { x: 54.527, y: 28.398 },
+      ],
+      [
+        { x: 336.16679736235255, y: 49955.36326894322 },
+        { x: 334.5108768751041, y: 49958.81578793847 },
+        { x: 55092.213468203394, y: -65168.23990511161 },
+        { x: -82608.08521071826, y: 5911.863458301809 },
+      ],
+    ];
+    for (const [k, c] of cubics.entries()) {
+      expect(arcLength(c).intervals, `cubic ${k} intervals`).toBeLessThan(200);
+      within(alongError(c), 0, 1e-8, `cubic ${k} along-path error / L`);
+    }
+  });
+
   it('a cusp is an interval boundary: tAt(sAt(t_cusp)) = t_cusp', () => {
     const table = arcLength(cusp);
     within(table.tAt(table.sAt(0.5)), 0.5, 1e-12, 'cusp parameter');
