@@ -426,7 +426,10 @@ const rootRe = /*#__PURE__*/ zeros(2);
 const rootIm = /*#__PURE__*/ zeros(2);
 /** How many; −1: not known (3D or above degree 3), then `cauchyReaches` decides instead. */
 let rootCount = 0;
-/** Allowance for rounding in the roots (a double root's are only good to about √ε). */
+/**
+ * Allowance for rounding in the roots (a double root's are only good to about √ε). Absolute, so
+ * within it of a zero no interval passes `keepsClear`, however short (see `refine`).
+ */
 const ROOT_SLACK = 1e-7;
 
 /**
@@ -771,9 +774,11 @@ function gl4Halves(f: Flat, i: number, a: number, b: number): number {
  * by about 4096).
  * No quadrature sums and no iterative root finding: each node costs one square root. `pointAt`
  * then costs a bucket lookup, two degree-5 Horner chains and one evaluation.
- * Intervals next to a zero speed (where the inverse has an infinite slope) get their lengths by
- * 4-point Gauss–Legendre and are marked, and there `tAt` runs Newton's method on s(t) (Gauss–
- * Legendre on both halves of [t₀, t]) kept inside the interval, with a bisection fallback.
+ * Intervals next to a zero speed (where the inverse has an infinite slope), and those shorter than
+ * ROOT_SLACK within it of a known zero of |B′|² (a near-cusp, where the reach test cannot pass),
+ * get their lengths by 4-point Gauss–Legendre and are marked, and there `tAt` runs Newton's
+ * method on s(t) (Gauss–Legendre on both halves of [t₀, t]) kept inside the interval, with a
+ * bisection fallback.
  *
  * Accuracy: along-path error |s(tAt(s)) − s| ≤ `accuracy` × length, relative (default 1e-8;
  * measured ≤ 3.3e-9 × length on the test cubics, 1.3e-10 on a 50-point road, ≤ 5.0e-9 on 10000
